@@ -1,0 +1,79 @@
+#pragma once
+// The contract between generated code and the runtime: what a problem-specific `Model` type must
+// provide so that the integrators, the RTI driver and the Ipopt reference can be instantiated on it.
+// The generator emits one such type per model file; tests write small ones by hand.
+//
+// Conventions:
+// - All functions are static and noexcept, take raw pointers to fixed-size arrays and write every
+//   output element (dense outputs are column-major).
+// - `p` is the parameter vector ("online data") of one shooting node, size np; a global parameter is
+//   stored in every node's vector.
+// - Cost: sum_{k<N} 1/2 sum_i w_i r_i(x_k,u_k,p_k)^2 + 1/2 sum_i wN_i rN_i(x_N,p_N)^2 + slack terms.
+//   Any integral-to-sum factor (the interval length) is already inside the weights.
+// - Path constraints: lh(p) <= h(x,u,p) <= uh(p) (infinite bounds allowed); rows listed in
+//   idxsh are soft: lh - sl <= h <= uh + su, sl, su >= 0, penalised by 1/2 Z s^2 + z s.
+// - Bounds: lbx(p) <= x[idxbx] <= ubx(p) at nodes 1..N, lbu(p) <= u[idxbu] <= ubu(p) at 0..N-1.
+#include <array>
+#include <concepts>
+
+namespace ocpgen {
+
+enum class IntegratorKind : int { explicit_rk4 = 0, radau_iia = 1, gauss_legendre = 2 };
+
+template <class M>
+concept OcpModel = requires(const double* x, const double* u, const double* p, const double* S,
+                            double* out1, double* out2, double* out3, double* out4) {
+  // sizes
+  requires std::same_as<decltype(M::nx), const int>;
+  requires std::same_as<decltype(M::nu), const int>;
+  requires std::same_as<decltype(M::np), const int>;
+  requires std::same_as<decltype(M::N), const int>;
+  requires std::same_as<decltype(M::ny), const int>;   // stage residual rows
+  requires std::same_as<decltype(M::nyN), const int>;  // terminal residual rows
+  requires std::same_as<decltype(M::nh), const int>;   // stage path-constraint rows
+  requires std::same_as<decltype(M::nhN), const int>;  // terminal path-constraint rows
+  requires std::same_as<decltype(M::nbx), const int>;
+  requires std::same_as<decltype(M::nbu), const int>;
+  requires std::same_as<decltype(M::nsh), const int>;   // soft stage rows
+  requires std::same_as<decltype(M::nshN), const int>;  // soft terminal rows
+  // discretisation
+  requires std::same_as<decltype(M::dt), const double>;  // shooting interval length
+  requires std::same_as<decltype(M::integrator), const IntegratorKind>;
+  requires std::same_as<decltype(M::integrator_stages), const int>;   // s (collocation) or 4 (RK4)
+  requires std::same_as<decltype(M::integrator_steps), const int>;    // steps per interval
+  requires std::same_as<decltype(M::newton_iterations), const int>;   // collocation only
+  // index sets (constexpr std::array<int, n>)
+  M::idxbx; M::idxbu; M::idxsh; M::idxshN;
+  M::default_parameters;  // constexpr std::array<double, np>
+
+  // ODE right-hand side f(x,u,p)
+  { M::ode(x, u, p, out1) } noexcept;
+  // f and its Jacobians Jx = df/dx (nx x nx), Ju = df/du (nx x nu)
+  { M::ode_jacobian(x, u, p, out1, out2, out3) } noexcept;
+  // variational right-hand side for forward sensitivities: given S = [Sx Su] (nx x (nx+nu)),
+  // writes f and dS = [fx Sx, fx Su + fu] (nx x (nx+nu)), skipping structural zeros of fx, fu
+  { M::ode_forward(x, u, p, S, out1, out2) } noexcept;
+
+  // stage residual r (ny), Jx (ny x nx), Ju (ny x nu); weights w(p) (ny)
+  { M::stage_residual(x, u, p, out1, out2, out3) } noexcept;
+  { M::stage_weights(p, out1) } noexcept;
+  // terminal residual rN (nyN), JxN (nyN x nx); weights wN(p)
+  { M::terminal_residual(x, p, out1, out2) } noexcept;
+  { M::terminal_weights(p, out1) } noexcept;
+
+  // stage path constraints h (nh), Jx (nh x nx), Ju (nh x nu); bounds lh, uh (nh)
+  { M::stage_constraint(x, u, p, out1, out2, out3) } noexcept;
+  { M::stage_constraint_bounds(p, out1, out2) } noexcept;
+  { M::terminal_constraint(x, p, out1, out2) } noexcept;
+  { M::terminal_constraint_bounds(p, out1, out2) } noexcept;
+
+  // bounds of x[idxbx] (nbx) and u[idxbu] (nbu)
+  { M::state_bounds(p, out1, out2) } noexcept;
+  { M::control_bounds(p, out1, out2) } noexcept;
+
+  // slack penalties of the soft rows: zl, zu (L1), Zl, Zu (L2), each nsh (nshN at the terminal)
+  { M::stage_slack_weights(p, out1, out2, out3, out4) } noexcept;
+  { M::terminal_slack_weights(p, out1, out2, out3, out4) } noexcept;
+};
+
+}  // namespace ocpgen

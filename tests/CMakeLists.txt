@@ -1,0 +1,19 @@
+# One folder per unit; each adds its GoogleTest executables with ocpgen_add_test.
+set(OCPGEN_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared CACHE PATH "The project's shared/ folder (spec, QP data)")
+
+function(ocpgen_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    OCPGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCPGEN_SHARED_DIR="${OCPGEN_SHARED_DIR}"
+    OCPGEN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  ocpgen_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+foreach(unit expr ad emit qp model cli integrators rti generated ipopt sim)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${unit}/CMakeLists.txt)
+    add_subdirectory(${unit})
+  endif()
+endforeach()
