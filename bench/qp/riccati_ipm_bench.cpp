@@ -1,0 +1,107 @@
+// Cold-start solve time and iterations of RiccatiIpm on the aircraft QP (N = 20, 50, 100 by
+// repeating stages) and on the aircraft QP cut or padded to other state dimensions.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "ocp_qp_text.hpp"
+#include "ocpgen/qp/riccati_ipm.hpp"
+
+namespace ocpgen::qp::test {
+namespace {
+
+template <Dims dm>
+void solve_repeatedly(benchmark::State& state, const OcpQp<dm>& qp) {
+  auto sol = std::make_unique<OcpQpSolution<dm>>();
+  auto solver = std::make_unique<RiccatiIpm<dm>>();
+  Status status = Status::success;
+  for (auto _ : state) {
+    status = solver->solve(qp, *sol);
+    benchmark::DoNotOptimize(sol->objective);
+  }
+  state.counters["iterations"] = solver->stats().iterations;
+  state.counters["solved"] = status == Status::success ? 1.0 : 0.0;
+  state.counters["us_per_iteration"] = benchmark::Counter(
+      solver->stats().iterations, benchmark::Counter::kIsIterationInvariantRate |
+                                      benchmark::Counter::kInvert);
+}
+
+template <int N>
+void BM_Aircraft(benchmark::State& state) {
+  constexpr Dims dm = aircraft_dims(N);
+  auto qp = std::make_unique<OcpQp<dm>>();
+  fill_aircraft_qp(read_ocpqp_text(aircraft_qp_path()), *qp);
+  solve_repeatedly(state, *qp);
+}
+BENCHMARK(BM_Aircraft<20>)->Name("aircraft/N:20")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Aircraft<50>)->Name("aircraft/N:50")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Aircraft<100>)->Name("aircraft/N:100")->Unit(benchmark::kMicrosecond);
+
+// Scaling in nx: the aircraft QP with nx states; the first min(nx, 22) states keep the aircraft's
+// data, the others are decoupled, stable, unconstrained states with a quadratic cost.
+template <int nx>
+void BM_AircraftStates(benchmark::State& state) {
+  constexpr Dims big = aircraft_dims(20);
+  constexpr Dims dm{20, nx, 4, 4, 4, 8, 7, 7, 7};
+  constexpr int n = nx < 22 ? nx : 22;
+  auto full = std::make_unique<OcpQp<big>>();
+  fill_aircraft_qp(read_ocpqp_text(aircraft_qp_path()), *full);
+  auto qp = std::make_unique<OcpQp<dm>>();
+  auto pad = [](auto& dst, const auto& src, double diagonal) {
+    dst.setZero();
+    dst.template topLeftCorner<n, (std::decay_t<decltype(dst)>::ColsAtCompileTime == nx ? n : 4)>() =
+        src.template topLeftCorner<n, (std::decay_t<decltype(dst)>::ColsAtCompileTime == nx ? n : 4)>();
+    for (int i = n; i < nx; ++i) dst(i, i) = diagonal;
+  };
+  qp->x0.setZero();
+  qp->x0.template head<n>() = full->x0.template head<n>();
+  for (int k = 0; k <= 20; ++k) {
+    pad(qp->Q[k], full->Q[k], 1.0);
+    qp->q[k].setZero();
+    qp->q[k].template head<n>() = full->q[k].template head<n>();
+    for (int i = 0; i < 4; ++i) qp->idxbx[k](i) = (full->idxbx[k](i) - 22 + n + nx) % nx;
+    qp->lbx[k] = full->lbx[k];
+    qp->ubx[k] = full->ubx[k];
+    if (k == 20) break;
+    pad(qp->A[k], full->A[k], 0.9);
+    qp->B[k].setZero();
+    qp->B[k].template topRows<n>() = full->B[k].template topRows<n>();
+    qp->b[k].setZero();
+    qp->S[k].setZero();
+    qp->R[k] = full->R[k];
+    qp->r[k] = full->r[k];
+    qp->idxbu[k] = full->idxbu[k];
+    qp->lbu[k] = full->lbu[k];
+    qp->ubu[k] = full->ubu[k];
+    qp->C[k].setZero();
+    qp->C[k].template leftCols<n>() = full->C[k].template leftCols<n>();
+    qp->D[k] = full->D[k];
+    qp->lg[k] = full->lg[k];
+    qp->ug[k] = full->ug[k];
+    qp->idxs[k] = full->idxs[k];
+    qp->Zl[k] = full->Zl[k];
+    qp->Zu[k] = full->Zu[k];
+    qp->zl[k] = full->zl[k];
+    qp->zu[k] = full->zu[k];
+  }
+  qp->CN.setZero();
+  qp->CN.template leftCols<n>() = full->CN.template leftCols<n>();
+  qp->lgN = full->lgN;
+  qp->ugN = full->ugN;
+  qp->idxsN = full->idxsN;
+  qp->ZlN = full->ZlN;
+  qp->ZuN = full->ZuN;
+  qp->zlN = full->zlN;
+  qp->zuN = full->zuN;
+  solve_repeatedly(state, *qp);
+}
+BENCHMARK(BM_AircraftStates<8>)->Name("aircraft_states/nx:8")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AircraftStates<16>)->Name("aircraft_states/nx:16")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AircraftStates<22>)->Name("aircraft_states/nx:22")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AircraftStates<32>)->Name("aircraft_states/nx:32")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AircraftStates<48>)->Name("aircraft_states/nx:48")->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace ocpgen::qp::test
+
+BENCHMARK_MAIN();

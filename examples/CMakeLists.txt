@@ -1,0 +1,2 @@
+# Host programs built on the generated solvers (may allocate and throw).
+add_subdirectory(flight)

@@ -1,0 +1,23 @@
+# The closed-loop scenario simulator: the plant, references, scenario files and reports live in
+# the library (tested by tests/sim); flight_sim adds the command line.
+add_library(flight_sim_lib STATIC
+  aerodynamics.cpp
+  aircraft_plant.cpp
+  attitude_reference.cpp
+  closed_loop.cpp
+  envelope.cpp
+  path.cpp
+  runtime_data.cpp
+  scenario_file.cpp
+  schedules.cpp
+  summary.cpp
+  summary_report.cpp
+  time_series_csv.cpp
+  trim.cpp)
+target_include_directories(flight_sim_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(flight_sim_lib PUBLIC Eigen3::Eigen Boost::boost fmt::fmt)
+ocpgen_warnings(flight_sim_lib)
+
+add_executable(flight_sim main.cpp)
+target_link_libraries(flight_sim PRIVATE flight_sim_lib CLI11::CLI11)
+ocpgen_warnings(flight_sim)

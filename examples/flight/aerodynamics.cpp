@@ -1,0 +1,46 @@
+#include "aerodynamics.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+namespace flight {
+
+namespace {
+Eigen::Vector3d block(const State& x, int offset) {
+  return {x[offset], x[offset + 1], x[offset + 2]};
+}
+Vec3 to_array(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+}  // namespace
+
+Aerodynamics aerodynamics(const State& x, const Vec3& wind) {
+  using namespace aircraft;
+  const Eigen::Vector3d e1 = block(x, idx::e1), e2 = block(x, idx::e2), e3 = block(x, idx::e3);
+  const Eigen::Vector3d omega = block(x, idx::omega);
+  const Eigen::Vector3d V = block(x, idx::v) - Eigen::Vector3d(wind[0], wind[1], wind[2]);
+  const double speed = V.norm();
+  const Eigen::Vector3d VE(e1.dot(V), e2.dot(V), e3.dot(V));
+  // Deviation 3: the tail's air-relative velocity is VE + omega x Lt (rigid-body kinematics).
+  const Eigen::Vector3d Vt = VE + omega.cross(Eigen::Vector3d(Lt[0], Lt[1], Lt[2]));
+
+  const double alpha = -VE.z() / VE.x();
+  const double alpha_t = alpha_t0 - Vt.z() / Vt.x();
+  const double beta = VE.y() / std::hypot(VE.x(), VE.z());
+  const double beta_t = Vt.y() / std::hypot(Vt.x(), Vt.z());
+
+  const double CL = CLa * alpha;
+  const double CD = CD0 + CDa * alpha * alpha + CDb * beta * beta;
+  const double q = 0.5 * rho * A;
+  // Deviation 4: lift along V x e2, which is "up" for positive CL.
+  const Eigen::Vector3d F_L = q * CL * speed * V.cross(e2);
+  const Eigen::Vector3d F_D = -q * CD * speed * V;
+  const Eigen::Vector3d F_T = Tmax * x[idx::u4] * e1;
+
+  const double CR = CRu * x[idx::u1] + CR1 * omega.x() + CR3 * omega.z();
+  const double CP = CPu * x[idx::u2] + CPT * alpha_t + CPa * alpha;
+  const double CY = CYu * x[idx::u3] + CY1 * omega.x() + CYT * beta_t;
+  const double qV2 = q * speed * speed;
+
+  return {to_array(F_L + F_D + F_T), {qV2 * CR, qV2 * CP, qV2 * CY}, CL, speed, alpha, beta};
+}
+
+}  // namespace flight

@@ -1,0 +1,23 @@
+#pragma once
+// The closed loop: at each sampling instant the controller gets the measured state and the
+// horizon's data; the plant then flies the held control for one sampling period.
+#include <functional>
+
+#include "aircraft_plant.hpp"
+#include "controller.hpp"
+#include "run_record.hpp"
+
+namespace flight {
+
+struct SimulationOptions {
+  PlantOptions plant;  // its wind is replaced by the scenario's
+  int substeps = 10;   // plant samples per sampling period
+  std::optional<double> duration;  // overrides the scenario's (shortened runs in tests)
+  std::function<void(double t, double duration)> progress;  // called after every step
+};
+
+// Starts in wings-level trim at the scenario's airspeed at the origin along +x.
+RunRecord simulate(const Scenario& scenario, Controller& controller,
+                   const SimulationOptions& options = {});
+
+}  // namespace flight

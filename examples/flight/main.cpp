@@ -1,0 +1,112 @@
+// flight_sim: flies the closed-loop scenarios of shared/spec/scenarios.md and writes, per run,
+// <out>/<scenario>/time_series.csv and run.json, then <out>/summary.md and summary.json.
+// Figures: scripts/plot_scenario.py <out>/<scenario>.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fmt/format.h>
+#include <memory>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "closed_loop.hpp"
+#include "hold_trim_controller.hpp"
+#include "scenario_file.hpp"
+#include "summary_report.hpp"
+#include "time_series_csv.hpp"
+
+namespace {
+
+const std::vector<std::string> paper_scenarios{"uturn", "flip", "aileron-failure", "obstacles"};
+
+std::unique_ptr<flight::Controller> make_controller(const std::string& name,
+                                                    const flight::Scenario& scenario) {
+  if (name == "hold-trim")
+    return std::make_unique<flight::HoldTrimController>(
+        flight::wings_level_trim(scenario.airspeed).control);
+  throw CLI::ValidationError("--controller", "unknown controller '" + name + "'");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Closed-loop flight scenarios of the aircraft NMPC (Gros, Quirynen, Diehl 2012)"};
+  std::string scenario = "all";
+  std::filesystem::path scenarios_dir = "examples/scenarios";
+  std::filesystem::path out_dir = "out";
+  std::string controller_name = "hold-trim";
+  std::optional<double> duration;
+  int substeps = 10;
+  double rel_tol = 1e-10;
+  app.add_option("--scenario", scenario,
+                 "uturn, flip, aileron-failure, obstacles, all, or the name of any "
+                 "<scenarios-dir>/<name>.scn");
+  app.add_option("--scenarios-dir", scenarios_dir, "folder of the .scn files")->check(CLI::ExistingDirectory);
+  app.add_option("--out", out_dir, "output folder (created)");
+  app.add_option("--controller", controller_name, "hold-trim (holds the initial trim controls)");
+  app.add_option("--duration", duration, "fly this many seconds instead of the scenario's")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--substeps", substeps, "plant samples per 0.5 s sampling period")
+      ->check(CLI::Range(1, 1000));
+  app.add_option("--rel-tol", rel_tol, "plant integrator tolerance (relative and absolute)")
+      ->check(CLI::Range(1e-14, 1e-8));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;  // CLI11 uses 100-127 for usage errors; ours is 2
+  }
+
+  const std::vector<std::string> names =
+      scenario == "all" ? paper_scenarios : std::vector<std::string>{scenario};
+  try {
+    std::vector<flight::ScenarioSummary> summaries;
+    for (std::size_t n = 0; n < names.size(); ++n) {
+      const flight::Scenario sc = flight::load_scenario(scenarios_dir / (names[n] + ".scn"));
+      auto controller = make_controller(controller_name, sc);
+      flight::SimulationOptions options;
+      options.plant.rel_tol = options.plant.abs_tol = rel_tol;
+      options.substeps = substeps;
+      options.duration = duration;
+      // One line updated in place on a terminal; a line per quarter of the run in a log.
+      const bool terminal = isatty(fileno(stderr));
+      int quarters_shown = 0;
+      options.progress = [&](double t, double total) {
+        if (terminal) {
+          std::fprintf(stderr, "\r[%zu/%zu %s] t = %5.1f / %.1f s", n + 1, names.size(),
+                       sc.name.c_str(), t, total);
+        } else if (t >= 0.25 * (quarters_shown + 1) * total - 1e-9) {
+          ++quarters_shown;
+          std::fprintf(stderr, "[%zu/%zu %s] t = %5.1f / %.1f s\n", n + 1, names.size(),
+                       sc.name.c_str(), t, total);
+        }
+      };
+      const flight::RunRecord run = flight::simulate(sc, *controller, options);
+      if (terminal) std::fprintf(stderr, "\n");
+      const std::filesystem::path run_dir = out_dir / sc.name;
+      std::filesystem::create_directories(run_dir);
+      flight::write_time_series_csv(run_dir / "time_series.csv", run);
+      flight::write_run_json(run_dir / "run.json", sc, run);
+      summaries.push_back(flight::summarize(sc, run));
+      const flight::ScenarioSummary& s = summaries.back();
+      fmt::print("{}: {}{} ({} of {} checks passed); {}\n", sc.name,
+                 s.passed ? "pass" : "FAIL", s.diverged ? ", diverged" : "",
+                 std::count_if(s.checks.begin(), s.checks.end(),
+                               [](const flight::CheckResult& c) { return c.passed; }),
+                 s.checks.size(), (run_dir / "time_series.csv").string());
+    }
+    flight::write_text(out_dir / "summary.md", flight::summary_markdown(summaries));
+    flight::write_text(out_dir / "summary.json", flight::summary_json(summaries));
+    fmt::print("summary: {} and {}\n", (out_dir / "summary.md").string(),
+               (out_dir / "summary.json").string());
+  } catch (const flight::ScenarioError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "flight_sim: error: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,36 @@
+#pragma once
+// Produces the controller's per-node runtime data from a scenario: references, weights, rate
+// bounds and obstacles as known at the current time. Events (failure, level flight, obstacles,
+// position weights off) become known to the controller when they happen, never before.
+#include "controller.hpp"
+#include "schedules.hpp"
+
+namespace flight {
+
+// The spec's Q = diag(0.1, 0.1, 1 | 1, 1, 1 | 10 x 9 | 1, 1, 1 | q_u = 0) and R.
+State nominal_Q();
+Control nominal_R();
+
+class RuntimeData {
+ public:
+  explicit RuntimeData(const Scenario& scenario);
+
+  // Feeds the measured state at each sampling instant (the position-weight restore is triggered
+  // by where the aircraft is).
+  void observe(double t, const State& x);
+
+  NodeData node(double now, double node_time) const;
+  Horizon horizon(double now) const;  // node k at now + k * sampling
+
+  // The state reference and the position-weight factor the controller sees for `node_time`.
+  State reference(double now, double node_time) const;
+  double position_weight(double now, double node_time) const;
+  bool level_flight(double now) const;
+  bool failure_known(double now) const;
+
+ private:
+  const Scenario& scenario_;
+  PositionWeightSchedule weights_;
+};
+
+}  // namespace flight

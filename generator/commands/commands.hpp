@@ -1,0 +1,37 @@
+#pragma once
+// The subcommands of `ocpgen`. Each returns the process exit status: 0 success, 1 a bad model (its
+// diagnostics already printed to stderr), 2 bad usage.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ocp/problem.hpp"
+
+namespace ocpgen::cli {
+
+constexpr int exit_ok = 0;
+constexpr int exit_model_error = 1;
+constexpr int exit_usage = 2;
+
+struct GenerateOptions {
+  std::string model;
+  std::string output;
+  std::string name;  // C++ namespace; the model file's stem if empty
+};
+int run_generate(const GenerateOptions& options);
+
+int run_check(const std::string& model);
+
+struct EvalOptions {
+  std::string model;
+  std::string state;    // comma-separated, nx values
+  std::string control;  // comma-separated, nu values (zeros if empty)
+  std::vector<std::string> params;  // "name=v1,v2,name2=w": a token with '=' starts a parameter
+  std::vector<std::string> print;   // let, state, control or parameter names
+};
+int run_eval(const EvalOptions& options);
+
+// Loads a model; on errors prints the diagnostics to stderr and returns nullopt.
+std::optional<ocp::Problem> load_or_report(const std::string& path, const std::string& name = "");
+
+}  // namespace ocpgen::cli

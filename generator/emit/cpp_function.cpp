@@ -1,0 +1,130 @@
+#include "emit/cpp_function.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "expr/evaluator.hpp"
+#include "expr/op_table.hpp"
+
+namespace ocpgen::emit {
+namespace {
+
+using expr::Expr;
+using expr::Graph;
+
+const expr::Graph* graph_of(const CppFunction& f) {
+  for (const CppOutput& o : f.outputs)
+    for (const Expr& e : o.entries)
+      if (!e.is_literal()) return e.graph();
+  return nullptr;
+}
+
+std::string join_ints(const std::vector<int>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+  return s;
+}
+
+}  // namespace
+
+std::string cpp_number(double value) {
+  if (std::isnan(value)) return "std::numeric_limits<double>::quiet_NaN()";
+  if (std::isinf(value)) return value > 0 ? "std::numeric_limits<double>::infinity()" : "(-std::numeric_limits<double>::infinity())";
+  std::string s = fmt::format("{:.17g}", value);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return value < 0 || std::signbit(value) ? "(" + s + ")" : s;
+}
+
+std::string cpp_identifier(const std::string& name) {
+  std::string s;
+  for (char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+    if (ok) s += c;
+    else if (!s.empty() && s.back() != '_') s += '_';
+  }
+  while (!s.empty() && s.back() == '_') s.pop_back();
+  if (s.empty() || (s[0] >= '0' && s[0] <= '9')) s = "v" + s;
+  return s;
+}
+
+CppOutput dense_output(std::string name, const expr::Matrix& m, std::string comment) {
+  return {std::move(name), m.entries(), std::move(comment)};
+}
+
+CppOutput nonzeros_output(std::string name, const ad::SparseMatrix& m, std::string comment) {
+  return {std::move(name), m.values, std::move(comment)};
+}
+
+std::string emit_sparsity(const std::string& name, const ad::Sparsity& pattern, const std::string& indent) {
+  return fmt::format("{0}// {1}: {2} x {3}, {4} structural nonzeros, compressed columns\n"
+                     "{0}static constexpr std::array<int, {5}> {1}_col_start = {{{6}}};\n"
+                     "{0}static constexpr std::array<int, {4}> {1}_row = {{{7}}};\n",
+                     indent, name, pattern.rows, pattern.cols, pattern.nnz(), pattern.col_start.size(),
+                     join_ints(pattern.col_start), join_ints(pattern.row));
+}
+
+std::string emit_function(const CppFunction& f) {
+  const Graph* g = graph_of(f);
+  std::map<int, std::string> spelling;  // node id -> how the body refers to it
+  std::set<std::string> used_inputs;
+  if (g) {
+    for (const CppInput& in : f.inputs)
+      for (std::size_t i = 0; i < in.symbols.size(); ++i) {
+        const Expr& v = in.symbols[i];
+        if (v.is_literal() || !v.is_variable() || v.graph() != g) throw std::invalid_argument(f.name + ": input " + in.name + " holds a non-variable");
+        spelling.try_emplace(v.id(), fmt::format("{}[{}]", in.name, i));
+      }
+  }
+  std::vector<Expr> all;
+  for (const CppOutput& o : f.outputs) all.insert(all.end(), o.entries.begin(), o.entries.end());
+  std::string body;
+  std::set<std::string> taken;
+  for (const CppInput& in : f.inputs) taken.insert(in.name);
+  for (const CppOutput& o : f.outputs) taken.insert(o.name);
+  int temporaries = 0;
+  for (int id : expr::reachable_nodes(all)) {
+    const expr::Node& n = g->node(id);
+    if (n.op == expr::Op::variable) {
+      if (!spelling.count(id)) throw std::invalid_argument(f.name + ": no input provides variable " + g->variable_name(static_cast<int>(n.value)));
+      const std::string& s = spelling[id];
+      used_inputs.insert(s.substr(0, s.find('[')));
+      continue;
+    }
+    if (n.op == expr::Op::constant) {
+      spelling[id] = cpp_number(n.value);
+      continue;
+    }
+    const std::string* hint = g->name_of(id);
+    std::string name = hint ? "t_" + cpp_identifier(*hint) : fmt::format("t{}", temporaries);
+    if (hint && taken.count(name)) name += fmt::format("_{}", temporaries);
+    ++temporaries;
+    taken.insert(name);
+    const auto& info = expr::op_info(n.op);
+    std::string a[3];
+    for (int i = 0; i < info.arity; ++i) a[i] = spelling.at(n.args[i]);
+    body += fmt::format("{}  const double {} = {};\n", f.indent, name, fmt::format(fmt::runtime(info.cpp), a[0], a[1], a[2]));
+    spelling[id] = name;
+  }
+  for (const CppOutput& o : f.outputs) {
+    if (!o.comment.empty()) body += fmt::format("{}  // {}\n", f.indent, o.comment);
+    for (std::size_t k = 0; k < o.entries.size(); ++k) {
+      const Expr& e = o.entries[k];
+      body += fmt::format("{}  {}[{}] = {};\n", f.indent, o.name, k, e.is_literal() ? cpp_number(e.constant_value()) : spelling.at(e.id()));
+    }
+  }
+  std::string params;
+  for (const CppInput& in : f.inputs)
+    params += fmt::format("{}{}const double* {}", params.empty() ? "" : ", ", used_inputs.count(in.name) ? "" : "[[maybe_unused]] ", in.name);
+  for (const CppOutput& o : f.outputs)
+    params += fmt::format("{}{}double* {}", params.empty() ? "" : ", ", o.entries.empty() ? "[[maybe_unused]] " : "", o.name);
+  std::string text;
+  if (!f.comment.empty()) text += fmt::format("{}// {}\n", f.indent, f.comment);
+  text += fmt::format("{0}{1}{2}void {3}({4}) noexcept {{\n{5}{0}}}\n", f.indent, f.qualifiers, f.qualifiers.empty() ? "" : " ", f.name, params, body);
+  return text;
+}
+
+}  // namespace ocpgen::emit

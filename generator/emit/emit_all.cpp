@@ -1,0 +1,14 @@
+#include "emit/emit_all.hpp"
+
+#include "emit/model_emitter.hpp"
+#include "emit/solver_emitter.hpp"
+
+namespace ocpgen::emit {
+
+std::vector<GeneratedFile> emit_all(const ocp::Problem& problem) {
+  std::vector<GeneratedFile> files = emit_model(problem);
+  for (GeneratedFile& f : emit_solver(problem)) files.push_back(std::move(f));
+  return files;
+}
+
+}  // namespace ocpgen::emit

@@ -1,0 +1,180 @@
+#include "emit/model_emitter.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "ad/derivatives.hpp"
+#include "emit/cpp_function.hpp"
+#include "emit/template_renderer.hpp"
+#include "expr/evaluator.hpp"
+
+namespace ocpgen::emit {
+namespace {
+
+using expr::Expr;
+using expr::Matrix;
+
+std::string integrator_name(ocp::Integrator i) {
+  switch (i) {
+    case ocp::Integrator::explicit_rk4: return "explicit_rk4";
+    case ocp::Integrator::radau_iia: return "radau_iia";
+    case ocp::Integrator::gauss_legendre: return "gauss_legendre";
+  }
+  throw std::invalid_argument("unknown integrator");
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
+  return s;
+}
+
+TemplateData list_of(const std::vector<TemplateData>& items) {
+  TemplateData l{TemplateData::type::list};
+  for (const TemplateData& i : items) l.push_back(i);
+  return l;
+}
+
+// Everything one model function is made of, in the Model concept's argument order.
+class FunctionBuilder {
+ public:
+  explicit FunctionBuilder(const ocp::Problem& p) : p_(p) {}
+
+  CppInput x() const { return {"x", p_.x}; }
+  CppInput u() const { return {"u", p_.u}; }
+  CppInput p() const { return {"p", p_.p}; }
+
+  std::string emit(std::string name, std::string comment, std::vector<CppInput> in, std::vector<CppOutput> out) const {
+    CppFunction f{std::move(name), std::move(in), std::move(out), std::move(comment), "static", "  "};
+    return emit_function(f);
+  }
+
+  // Dense Jacobians of `rows` with respect to x and, if with_u, u.
+  std::vector<CppOutput> with_jacobians(const std::string& value_name, const std::vector<Expr>& rows,
+                                        bool with_u, const std::string& what) const {
+    std::vector<CppOutput> out = {{value_name, rows, what}};
+    const int m = static_cast<int>(rows.size());
+    out.push_back(dense_output("Jx", ad::jacobian(rows, p_.x).to_dense(), fmt::format("d{}/dx, {} x {}, column-major", value_name, m, p_.x.size())));
+    if (with_u) out.push_back(dense_output("Ju", ad::jacobian(rows, p_.u).to_dense(), fmt::format("d{}/du, {} x {}, column-major", value_name, m, p_.u.size())));
+    return out;
+  }
+
+ private:
+  const ocp::Problem& p_;
+};
+
+std::vector<int> soft_rows(const ocp::ConstraintRows& rows) {
+  std::vector<int> idx;
+  for (std::size_t i = 0; i < rows.soft.size(); ++i)
+    if (rows.soft[i]) idx.push_back(static_cast<int>(i));
+  return idx;
+}
+
+std::string ints(const std::vector<int>& v) {
+  std::vector<std::string> s;
+  for (int i : v) s.push_back(std::to_string(i));
+  return join(s);
+}
+
+}  // namespace
+
+std::vector<GeneratedFile> emit_model(const ocp::Problem& problem) {
+  if (!problem.graph) throw std::invalid_argument("emit_model: problem without a graph");
+  const int nx = static_cast<int>(problem.x.size()), nu = static_cast<int>(problem.u.size());
+  const FunctionBuilder b(problem);
+
+  // Sensitivity seeds S = [Sx Su], nx x (nx + nu), as variables of the problem's graph.
+  const Matrix S = Matrix::variables(*problem.graph, "S", nx, nx + nu);
+  const ad::SparseMatrix Jx = ad::jacobian(problem.ode, problem.x);
+  const ad::SparseMatrix Ju = ad::jacobian(problem.ode, problem.u);
+  // dS = [fx Sx, fx Su + fu] (variational equations), over structural nonzeros of fx and fu only.
+  Matrix dS = ad::multiply(Jx, S);
+  const Matrix fu = Ju.to_dense();
+  for (int j = 0; j < nu; ++j)
+    for (int i = 0; i < nx; ++i) dS(i, nx + j) = dS(i, nx + j) + fu(i, j);
+
+  std::vector<std::string> bodies;
+  bodies.push_back(b.emit("ode", "f(x, u, p) = dx/dt", {b.x(), b.u(), b.p()}, {{"f", problem.ode, "f, nx"}}));
+  bodies.push_back(b.emit("ode_jacobian", "f and its Jacobians", {b.x(), b.u(), b.p()},
+                          {{"f", problem.ode, "f, nx"},
+                           dense_output("Jx", Jx.to_dense(), fmt::format("df/dx, {} x {}, column-major", nx, nx)),
+                           dense_output("Ju", fu, fmt::format("df/du, {} x {}, column-major", nx, nu))}));
+  bodies.push_back(b.emit("ode_forward", "f and the variational right-hand side dS = [fx Sx, fx Su + fu]",
+                          {b.x(), b.u(), b.p(), {"S", S.entries()}},
+                          {{"f", problem.ode, "f, nx"}, dense_output("dS", dS, fmt::format("dS, {} x {}, column-major", nx, nx + nu))}));
+  bodies.push_back(b.emit("stage_residual", "stage least-squares residual and its Jacobians", {b.x(), b.u(), b.p()},
+                          b.with_jacobians("r", problem.stage_cost.residual, true, "r, ny")));
+  bodies.push_back(b.emit("stage_weights", "stage weights w(p)", {b.p()}, {{"w", problem.stage_cost.weight, "w, ny"}}));
+  bodies.push_back(b.emit("terminal_residual", "terminal residual and its Jacobian", {b.x(), b.p()},
+                          b.with_jacobians("r", problem.terminal_cost.residual, false, "rN, nyN")));
+  bodies.push_back(b.emit("terminal_weights", "terminal weights wN(p)", {b.p()}, {{"w", problem.terminal_cost.weight, "wN, nyN"}}));
+  const auto& sc = problem.stage_constraints;
+  const auto& tc = problem.terminal_constraints;
+  bodies.push_back(b.emit("stage_constraint", "stage path constraints and their Jacobians", {b.x(), b.u(), b.p()},
+                          b.with_jacobians("h", sc.h, true, "h, nh")));
+  bodies.push_back(b.emit("stage_constraint_bounds", "bounds lh(p) <= h <= uh(p)", {b.p()}, {{"lh", sc.lower, ""}, {"uh", sc.upper, ""}}));
+  bodies.push_back(b.emit("terminal_constraint", "terminal path constraints and their Jacobian", {b.x(), b.p()},
+                          b.with_jacobians("h", tc.h, false, "hN, nhN")));
+  bodies.push_back(b.emit("terminal_constraint_bounds", "bounds of the terminal constraints", {b.p()}, {{"lh", tc.lower, ""}, {"uh", tc.upper, ""}}));
+  std::vector<Expr> lbx, ubx, lbu, ubu;
+  std::vector<int> idxbx, idxbu;
+  for (const ocp::Bound& bd : problem.state_bounds) { idxbx.push_back(bd.index); lbx.push_back(bd.lower); ubx.push_back(bd.upper); }
+  for (const ocp::Bound& bd : problem.control_bounds) { idxbu.push_back(bd.index); lbu.push_back(bd.lower); ubu.push_back(bd.upper); }
+  bodies.push_back(b.emit("state_bounds", "lbx(p) <= x[idxbx] <= ubx(p)", {b.p()}, {{"lbx", lbx, ""}, {"ubx", ubx, ""}}));
+  bodies.push_back(b.emit("control_bounds", "lbu(p) <= u[idxbu] <= ubu(p)", {b.p()}, {{"lbu", lbu, ""}, {"ubu", ubu, ""}}));
+  bodies.push_back(b.emit("stage_slack_weights", "slack penalties zl, zu (L1) and Zl, Zu (L2) of the soft stage rows", {b.p()},
+                          {{"zl", sc.z_lower, ""}, {"zu", sc.z_upper, ""}, {"Zl", sc.Z_lower, ""}, {"Zu", sc.Z_upper, ""}}));
+  bodies.push_back(b.emit("terminal_slack_weights", "slack penalties of the soft terminal rows", {b.p()},
+                          {{"zl", tc.z_lower, ""}, {"zu", tc.z_upper, ""}, {"Zl", tc.Z_lower, ""}, {"Zu", tc.Z_upper, ""}}));
+
+  const std::vector<int> idxsh = soft_rows(sc), idxshN = soft_rows(tc);
+  const auto size = [](const auto& v) { return static_cast<int>(v.size()); };
+  const std::vector<std::pair<std::string, int>> sizes = {
+      {"nx", nx}, {"nu", nu}, {"np", size(problem.p)}, {"N", problem.discretization.N},
+      {"ny", size(problem.stage_cost.residual)}, {"nyN", size(problem.terminal_cost.residual)},
+      {"nh", size(sc.h)}, {"nhN", size(tc.h)}, {"nbx", size(idxbx)}, {"nbu", size(idxbu)},
+      {"nsh", size(idxsh)}, {"nshN", size(idxshN)}};
+  std::vector<TemplateData> size_items, index_items, function_items;
+  for (const auto& [k, v] : sizes) {
+    TemplateData d;
+    d.set("key", k);
+    d.set("value", std::to_string(v));
+    size_items.push_back(d);
+  }
+  for (const auto& [k, v] : std::vector<std::pair<std::string, std::vector<int>>>{{"idxbx", idxbx}, {"idxbu", idxbu}, {"idxsh", idxsh}, {"idxshN", idxshN}}) {
+    TemplateData d;
+    d.set("key", k);
+    d.set("size", std::to_string(v.size()));
+    d.set("values", ints(v));
+    index_items.push_back(d);
+  }
+  for (const std::string& body : bodies) {
+    TemplateData d;
+    d.set("body", body);
+    function_items.push_back(d);
+  }
+  std::vector<std::string> defaults;
+  for (const ocp::Parameter& par : problem.parameters)
+    for (double v : par.default_value) defaults.push_back(cpp_number(v));
+  if (static_cast<int>(defaults.size()) != size(problem.p)) throw std::invalid_argument("emit_model: default parameter values do not match np");
+
+  const expr::OperationCount f_ops = expr::count_operations(problem.ode);
+  TemplateData data;
+  data.set("name", problem.name);
+  data.set("summary", fmt::format("nx = {}, nu = {}, np = {}; f has {} operations, df/dx {} and df/du {} structural nonzeros.",
+                                  nx, nu, problem.p.size(), f_ops.nodes, Jx.pattern.nnz(), Ju.pattern.nnz()));
+  data.set("sizes", list_of(size_items));
+  data.set("dt", cpp_number(problem.discretization.dt()));
+  data.set("integrator", integrator_name(problem.discretization.integrator));
+  data.set("integrator_stages", std::to_string(problem.discretization.stages));
+  data.set("integrator_steps", std::to_string(problem.discretization.steps));
+  data.set("newton_iterations", std::to_string(problem.discretization.newton_iterations));
+  data.set("index_sets", list_of(index_items));
+  data.set("default_parameters", join(defaults));
+  data.set("sparsity", emit_sparsity("ode_jacobian_x", Jx.pattern, "  ") + emit_sparsity("ode_jacobian_u", Ju.pattern, "  "));
+  data.set("functions", list_of(function_items));
+  return {{problem.name + "_model.hpp", render_template("model.hpp", data)}};
+}
+
+}  // namespace ocpgen::emit

@@ -1,0 +1,14 @@
+#pragma once
+// The generated solver header `<name>_solver.hpp`: `<name>::Solver`, ocpgen::RtiSolver over the
+// generated Model with typed, named access to parameters, states and controls
+// (templates/solver.hpp.mustache).
+#include <vector>
+
+#include "emit/generated_file.hpp"
+#include "ocp/problem.hpp"
+
+namespace ocpgen::emit {
+
+std::vector<GeneratedFile> emit_solver(const ocp::Problem& problem);
+
+}  // namespace ocpgen::emit

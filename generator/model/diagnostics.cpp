@@ -1,0 +1,107 @@
+#include "model/diagnostics.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace ocpgen::model {
+
+const std::string& SourceFiles::read(const std::string& path) {
+  auto found = texts_.find(path);
+  if (found != texts_.end()) return found->second;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(fmt::format("cannot read '{}'", path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return texts_.emplace(path, text.str()).first->second;
+}
+
+void SourceFiles::add(const std::string& path, std::string text) { texts_[path] = std::move(text); }
+
+std::string SourceFiles::line(const std::string& path, int line) const {
+  auto found = texts_.find(path);
+  if (found == texts_.end() || line < 1) return "";
+  const std::string& text = found->second;
+  std::size_t start = 0;
+  for (int l = 1; l < line; ++l) {
+    start = text.find('\n', start);
+    if (start == std::string::npos) return "";
+    ++start;
+  }
+  std::size_t end = text.find('\n', start);
+  return text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+}
+
+void Diagnostics::error(const SourceLocation& where, std::string message) {
+  list_.push_back({Severity::error, where, std::move(message)});
+  ++errors_;
+}
+
+void Diagnostics::note(const SourceLocation& where, std::string message) {
+  list_.push_back({Severity::note, where, std::move(message)});
+}
+
+namespace {
+
+// Non-printable bytes (binary garbage) are shown as '?', so a report stays one line of text; tabs
+// are kept, so the caret line (which copies them) stays aligned.
+std::string printable(const std::string& line) {
+  std::string out = line;
+  for (char& c : out) {
+    auto byte = static_cast<unsigned char>(c);
+    if (byte != '\t' && (byte < 0x20 || byte >= 0x7f)) c = '?';
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string Diagnostics::render(const SourceFiles& files) const {
+  std::string out;
+  for (const Diagnostic& d : list_) {
+    const char* kind = d.severity == Severity::error ? "error" : "note";
+    out += fmt::format("{}:{}:{}: {}: {}\n", d.where.file, d.where.line, d.where.column, kind, d.message);
+    std::string line = printable(files.line(d.where.file, d.where.line));
+    if (line.empty()) continue;
+    std::string caret;
+    for (int i = 0; i + 1 < d.where.column && i < static_cast<int>(line.size()); ++i)
+      caret += line[static_cast<std::size_t>(i)] == '\t' ? '\t' : ' ';
+    out += fmt::format("  {}\n  {}^\n", line, caret);
+  }
+  if (too_many()) out += fmt::format("too many errors ({}), stopping\n", errors_);
+  return out;
+}
+
+std::string closest_name(const std::string& name, const std::vector<std::string>& candidates) {
+  // Levenshtein distance; suggest only within a third of the name's length (at least 1, at most 3).
+  auto distance = [](const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      std::size_t diagonal = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        std::size_t above = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        diagonal = above;
+      }
+    }
+    return row[b.size()];
+  };
+  std::size_t limit = std::clamp<std::size_t>(name.size() / 3, 1, 3);
+  std::string best;
+  std::size_t best_distance = limit + 1;
+  for (const std::string& c : candidates) {
+    std::size_t d = distance(name, c);
+    if (d < best_distance || (d == best_distance && c < best)) {
+      best = c;
+      best_distance = d;
+    }
+  }
+  return best_distance <= limit ? best : "";
+}
+
+}  // namespace ocpgen::model

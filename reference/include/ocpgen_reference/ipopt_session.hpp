@@ -1,0 +1,54 @@
+#pragma once
+// One configured Ipopt application: the options every reference solve uses (limited-memory
+// Hessian, silent unless asked), optional warm start, optional capture of Ipopt's log.
+#include <coin/IpIpoptApplication.hpp>
+#include <coin/IpTNLP.hpp>
+
+#include <memory>
+#include <string>
+
+#include <ocpgen_reference/solution.hpp>
+
+namespace ocpgen::reference {
+
+// Bounds at or beyond this are infinite for Ipopt (its nlp_*_bound_inf default to +-1e19).
+inline constexpr double ipopt_infinity = 1e20;
+
+struct RunStatistics {
+  int status = -1;  // Ipopt::ApplicationReturnStatus
+  std::string status_name;
+  bool converged = false;
+  int iterations = 0;
+  double cpu_time = 0.0;
+};
+
+// What Ipopt's derivative checker (derivative_test first-order) reported.
+struct DerivativeCheck {
+  int errors = 0;   // entries of grad f and jac g outside derivative_test_tol
+  std::string log;  // the checker's own lines, for the reader of a failing test
+};
+
+class IpoptSession {
+ public:
+  explicit IpoptSession(const Options& options);
+  ~IpoptSession();
+  IpoptSession(const IpoptSession&) = delete;
+  IpoptSession& operator=(const IpoptSession&) = delete;
+
+  // Start from the primal-dual point the TNLP gives (a previous solution), pushed only slightly
+  // into the interior, with a small initial barrier parameter.
+  void enable_warm_start();
+  // Run the derivative checker before iterating; `radius` perturbs the point it checks at.
+  void enable_derivative_check(double radius, double tolerance);
+  RunStatistics optimize(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp);
+  // Parses the captured log; throws std::runtime_error if the checker did not run.
+  DerivativeCheck derivative_check() const;
+
+ private:
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  std::shared_ptr<std::string> log_;  // filled by a journal once the derivative check is on
+};
+
+std::string status_name(Ipopt::ApplicationReturnStatus status);
+
+}  // namespace ocpgen::reference

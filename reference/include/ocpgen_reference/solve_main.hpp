@@ -1,0 +1,93 @@
+#pragma once
+// The command-line entry of a model's reference solver. The generator emits, per model,
+//   int main(int argc, char** argv) { return ocpgen::reference::solve_main<name::Model>(argc, argv); }
+// Usage: <name>_reference --x0 "v,v,..." | --x0-file F  [--params F] [--param "node index value..."]
+//          [--guess F.csv] [--output F.csv|F.json|-] [--format csv|json] [--tol T] [--max-iter K]
+//          [--print-level L] [--check-derivatives]
+// Exit status: 0 solved (or no derivative errors), 1 Ipopt did not converge (the solution is still
+// written) or the checker found errors, 2 bad usage or input, 3 any other failure.
+#include <CLI/CLI.hpp>
+
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <ocpgen_reference/input_files.hpp>
+#include <ocpgen_reference/solution_io.hpp>
+#include <ocpgen_reference/solve.hpp>
+
+namespace ocpgen::reference {
+
+template <OcpModel M>
+int solve_main(int argc, char** argv) {
+  CLI::App cli{fmt::format("Solve the model's OCP (nx = {}, nu = {}, np = {}, N = {}) with Ipopt", M::nx, M::nu,
+                           M::np, M::N)};
+  std::string x0_list, x0_file, params_file, guess_file, output = "-", format;
+  std::vector<std::string> param_lines;
+  Options options;
+  bool check = false;
+  cli.add_option("--x0", x0_list, "initial state, nx numbers");
+  cli.add_option("--x0-file", x0_file, "file holding the initial state");
+  cli.add_option("--params", params_file, "parameter overrides, lines 'node index value...' (node * = all)");
+  cli.add_option("--param", param_lines, "one parameter override line");
+  cli.add_option("--guess", guess_file, "initial guess, a CSV with x_i and u_i columns (write_csv's layout)");
+  cli.add_option("--output,-o", output, "solution file, '-' for standard output");
+  cli.add_option("--format", format, "csv or json (default: from the output's extension, else csv)")
+      ->check(CLI::IsMember({"csv", "json"}));
+  cli.add_option("--tol", options.tol, "Ipopt's tol");
+  cli.add_option("--max-iter", options.max_iter, "Ipopt's max_iter");
+  cli.add_option("--print-level", options.print_level, "Ipopt's print_level (0 = silent)");
+  cli.add_flag("--check-derivatives", check, "run Ipopt's first-order derivative checker at the guess instead");
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    cli.exit(e);
+    return 2;
+  }
+
+  try {
+    if (x0_list.empty() == x0_file.empty()) throw std::invalid_argument("give exactly one of --x0, --x0-file");
+    const std::vector<double> x0_values = parse_numbers(x0_file.empty() ? x0_list : read_text_file(x0_file));
+    if (x0_values.size() != static_cast<std::size_t>(M::nx))
+      throw std::invalid_argument(fmt::format("x0 has {} numbers, the model {} states", x0_values.size(), M::nx));
+    std::array<double, M::nx> x0{};
+    std::copy(x0_values.begin(), x0_values.end(), x0.begin());
+
+    Parameters<M> params = default_parameters<M>();
+    if (!params_file.empty()) apply_overrides<M>(params, parse_parameter_overrides(read_text_file(params_file)));
+    for (const std::string& line : param_lines) apply_overrides<M>(params, parse_parameter_overrides(line));
+    const Guess<M> guess =
+        guess_file.empty() ? constant_guess<M>(x0) : guess_from_table<M>(parse_table(read_text_file(guess_file)));
+
+    if (check) {
+      const DerivativeCheck result = check_derivatives<M>(x0, params, guess);
+      std::cout << result.log;
+      return result.errors == 0 ? 0 : 1;
+    }
+    const Solution<M> solution = solve<M>(x0, params, guess, options);
+    const bool json = format.empty() ? output.ends_with(".json") : format == "json";
+    std::ofstream file;
+    if (output != "-") {
+      file.open(output);
+      if (!file) throw std::invalid_argument("cannot write " + output);
+    }
+    std::ostream& out = output == "-" ? std::cout : file;
+    if (json)
+      write_json<M>(out, solution);
+    else
+      write_csv<M>(out, solution);
+    if (!solution.converged) std::cerr << "Ipopt did not converge: " << solution.status_name << "\n";
+    return solution.converged ? 0 : 1;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 3;
+  }
+}
+
+}  // namespace ocpgen::reference

@@ -1,0 +1,106 @@
+#pragma once
+// Primal-dual interior-point solver for OcpQp: Mehrotra predictor-corrector (Mehrotra 1992;
+// Nocedal & Wright 2006, sec. 14.2) whose Newton systems are solved by a backward Riccati
+// recursion with x_0 eliminated and the soft slacks eliminated stage by stage, as in HPIPM
+// (Frison & Diehl 2020). One factorisation per iteration serves both the predictor and the
+// corrector right-hand sides. All workspace lives in the object; nothing is allocated.
+//
+// The object is large (about 2x the QP data): keep it static or inside one owning object.
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+
+#include "ocpgen/qp/ocp_qp.hpp"
+#include "ocpgen/qp/stage_inequalities.hpp"
+#include "ocpgen/status.hpp"
+
+namespace ocpgen::qp {
+
+struct IpmOptions {
+  double tol_stat = 1e-8;  // max-norm of the Lagrangian gradient
+  double tol_eq = 1e-8;    // max-norm of the dynamics residual
+  double tol_ineq = 1e-8;  // max-norm of the inequality residual g(z) - t
+  double tol_comp = 1e-8;  // max of lam .* t
+  int max_iterations = 50;
+  bool warm_start = false;         // start from the content of the solution object
+  double warm_start_floor = 1e-4;  // warm start: slacks and multipliers raised to at least this
+  double mu0 = 1.0;                // cold start: initial complementarity lam .* t
+  double fraction_to_boundary = 0.995;
+  double infeasibility_dual_bound = 1e10;  // multipliers beyond this: declared infeasible
+};
+
+struct IpmStats {
+  int iterations = 0;
+  double res_stat = 0.0;
+  double res_eq = 0.0;
+  double res_ineq = 0.0;
+  double res_comp = 0.0;
+  double mu = 0.0;  // average complementarity at the returned point
+  Status status = Status::success;
+};
+
+template <Dims dm>
+class RiccatiIpm {
+ public:
+  static constexpr int N = dm.N, nx = dm.nx, nu = dm.nu;
+  static constexpr int nc = dm.nbx + dm.nbu + dm.ng;  // stacked rows of a stage k < N
+  static constexpr int ncN = dm.nbx + dm.ngN;         // stacked rows of stage N
+
+  // Solves qp. On success, max_iterations and infeasible-by-divergence `sol` holds the last
+  // iterate; on any other failure the last finite iterate, the warm start or zeros.
+  Status solve(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexcept;
+
+  IpmOptions& options() noexcept { return options_; }
+  const IpmOptions& options() const noexcept { return options_; }
+  const IpmStats& stats() const noexcept { return stats_; }
+
+ private:
+  using VecX = Vec<nx>;
+  using VecU = Vec<nu>;
+  using VecC = Vec<nc>;
+  using VecCN = Vec<ncN>;
+
+  static bool data_finite(const OcpQp<dm>& qp) noexcept;
+  static void make_safe(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexcept;
+  bool load(const OcpQp<dm>& qp) noexcept;
+  void start(const OcpQp<dm>& qp, const OcpQpSolution<dm>& sol) noexcept;
+  VecC stage_rows(const OcpQp<dm>& qp, int k, const VecX& x, const VecU& u) const noexcept;
+  VecCN terminal_rows(const OcpQp<dm>& qp, const VecX& x) const noexcept;
+  void evaluate_residuals(const OcpQp<dm>& qp) noexcept;
+  void build_gradients(const OcpQp<dm>& qp) noexcept;
+  bool factorise(const OcpQp<dm>& qp) noexcept;
+  void solve_newton(const OcpQp<dm>& qp) noexcept;
+  double max_step() const noexcept;
+  double complementarity_after(double alpha) const noexcept;
+  bool step_finite() const noexcept;
+  void take_step(double alpha) noexcept;
+  void export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) const noexcept;
+
+  IpmOptions options_;
+  IpmStats stats_;
+  double n_ineq_ = 0.0;
+  // iterate (x_[0] = x0 throughout)
+  std::array<VecX, N + 1> x_;
+  std::array<VecU, N> u_;
+  std::array<VecX, N> pi_;
+  std::array<StageInequalities<nc, dm.ns>, N> ineq_;
+  StageInequalities<ncN, dm.nsN> ineqN_;
+  // Newton system: dynamics residual e = x_{k+1} - A x - B u - b, gradients g, Riccati factors
+  std::array<VecX, N> e_;
+  std::array<VecX, N + 1> gx_;
+  std::array<VecU, N> gu_;
+  std::array<Mat<nx, nx>, N + 1> P_;
+  std::array<VecX, N + 1> p_;
+  std::array<Mat<nu, nx>, N> K_;
+  std::array<VecU, N> kff_;
+  std::array<Eigen::LLT<Mat<nu, nu>>, N> Rbar_;
+  // step
+  std::array<VecX, N + 1> dx_;
+  std::array<VecU, N> du_;
+  std::array<VecX, N> pi_new_;
+};
+
+}  // namespace ocpgen::qp
+
+#include "ocpgen/qp/riccati_ipm_impl.hpp"

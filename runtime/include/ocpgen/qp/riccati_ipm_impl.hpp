@@ -1,0 +1,427 @@
+#pragma once
+// Member definitions of RiccatiIpm (included by riccati_ipm.hpp).
+#include <algorithm>
+#include <cmath>
+
+#include "ocpgen/qp/riccati_ipm.hpp"
+
+namespace ocpgen::qp {
+
+namespace detail {
+// Bounds may be infinite but never NaN; everything else must be finite.
+template <class V>
+bool no_nan(const V& v) noexcept {
+  return !v.hasNaN();
+}
+template <class V>
+bool indices_in(const V& idx, int n) noexcept {
+  for (int i = 0; i < idx.size(); ++i)
+    if (idx(i) < 0 || idx(i) >= n) return false;
+  return true;
+}
+}  // namespace detail
+
+template <Dims dm>
+bool RiccatiIpm<dm>::data_finite(const OcpQp<dm>& qp) noexcept {
+  bool ok = qp.x0.allFinite() && qp.Q[N].allFinite() && qp.q[N].allFinite() && qp.CN.allFinite() &&
+            detail::no_nan(qp.lgN) && detail::no_nan(qp.ugN) && qp.ZlN.allFinite() &&
+            qp.ZuN.allFinite() && qp.zlN.allFinite() && qp.zuN.allFinite();
+  for (int k = 0; k < N; ++k)
+    ok = ok && qp.A[k].allFinite() && qp.B[k].allFinite() && qp.b[k].allFinite() &&
+         qp.Q[k].allFinite() && qp.S[k].allFinite() && qp.R[k].allFinite() &&
+         qp.q[k].allFinite() && qp.r[k].allFinite() && detail::no_nan(qp.lbu[k]) &&
+         detail::no_nan(qp.ubu[k]) && qp.C[k].allFinite() && qp.D[k].allFinite() &&
+         detail::no_nan(qp.lg[k]) && detail::no_nan(qp.ug[k]) && qp.Zl[k].allFinite() &&
+         qp.Zu[k].allFinite() && qp.zl[k].allFinite() && qp.zu[k].allFinite();
+  for (int k = 1; k <= N; ++k)
+    ok = ok && detail::no_nan(qp.lbx[k]) && detail::no_nan(qp.ubx[k]);
+  return ok;
+}
+
+template <Dims dm>
+void RiccatiIpm<dm>::make_safe(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexcept {
+  bool finite = sol.pi[0].allFinite();
+  for (int k = 0; k <= N; ++k) finite = finite && sol.x[k].allFinite();
+  for (int k = 0; k < N; ++k) finite = finite && sol.u[k].allFinite() && sol.pi[k].allFinite();
+  if (finite && std::isfinite(sol.objective)) return;
+  const VecX x0 = qp.x0.allFinite() ? VecX(qp.x0) : VecX(VecX::Zero());
+  for (int k = 0; k <= N; ++k) {
+    sol.x[k] = x0;
+    sol.lam_lbx[k].setZero();
+    sol.lam_ubx[k].setZero();
+  }
+  for (int k = 0; k < N; ++k) {
+    sol.u[k].setZero();
+    sol.pi[k].setZero();
+    sol.lam_lbu[k].setZero();
+    sol.lam_ubu[k].setZero();
+    sol.lam_lg[k].setZero();
+    sol.lam_ug[k].setZero();
+    sol.sl[k].setZero();
+    sol.su[k].setZero();
+    sol.lam_sl[k].setZero();
+    sol.lam_su[k].setZero();
+  }
+  sol.lam_lgN.setZero();
+  sol.lam_ugN.setZero();
+  sol.slN.setZero();
+  sol.suN.setZero();
+  sol.lam_slN.setZero();
+  sol.lam_suN.setZero();
+  sol.objective = 0.0;
+}
+
+template <Dims dm>
+bool RiccatiIpm<dm>::load(const OcpQp<dm>& qp) noexcept {
+  bool consistent = true;
+  for (int k = 0; k < N; ++k) {
+    VecC lower, upper, present = VecC::Ones();
+    lower << qp.lbx[k], qp.lbu[k], qp.lg[k];
+    upper << qp.ubx[k], qp.ubu[k], qp.ug[k];
+    if (k == 0) present.head(dm.nbx).setZero();
+    consistent = consistent && (k == 0 || detail::indices_in(qp.idxbx[k], nx)) &&
+                 detail::indices_in(qp.idxbu[k], nu) && detail::indices_in(qp.idxs[k], dm.ng);
+    if (!consistent) return false;
+    consistent = ineq_[k].load(lower, upper, present, dm.nbx + dm.nbu, qp.idxs[k], qp.Zl[k],
+                               qp.Zu[k], qp.zl[k], qp.zu[k]) &&
+                 consistent;
+  }
+  VecCN lower, upper;
+  lower << qp.lbx[N], qp.lgN;
+  upper << qp.ubx[N], qp.ugN;
+  if (!detail::indices_in(qp.idxbx[N], nx) || !detail::indices_in(qp.idxsN, dm.ngN)) return false;
+  consistent = ineqN_.load(lower, upper, VecCN::Ones(), dm.nbx, qp.idxsN, qp.ZlN, qp.ZuN, qp.zlN,
+                           qp.zuN) &&
+               consistent;
+  n_ineq_ = ineqN_.count();
+  for (int k = 0; k < N; ++k) n_ineq_ += ineq_[k].count();
+  return consistent;
+}
+
+template <Dims dm>
+typename RiccatiIpm<dm>::VecC RiccatiIpm<dm>::stage_rows(const OcpQp<dm>& qp, int k,
+                                                         const VecX& x,
+                                                         const VecU& u) const noexcept {
+  VecC c;
+  for (int i = 0; i < dm.nbx; ++i) c(i) = x(qp.idxbx[k](i));
+  for (int i = 0; i < dm.nbu; ++i) c(dm.nbx + i) = u(qp.idxbu[k](i));
+  c.template tail<dm.ng>().noalias() = qp.C[k] * x + qp.D[k] * u;
+  return c;
+}
+
+template <Dims dm>
+typename RiccatiIpm<dm>::VecCN RiccatiIpm<dm>::terminal_rows(const OcpQp<dm>& qp,
+                                                             const VecX& x) const noexcept {
+  VecCN c;
+  for (int i = 0; i < dm.nbx; ++i) c(i) = x(qp.idxbx[N](i));
+  c.template tail<dm.ngN>().noalias() = qp.CN * x;
+  return c;
+}
+
+template <Dims dm>
+void RiccatiIpm<dm>::start(const OcpQp<dm>& qp, const OcpQpSolution<dm>& sol) noexcept {
+  x_[0] = qp.x0;
+  if (options_.warm_start) {
+    for (int k = 1; k <= N; ++k) x_[k] = sol.x[k];
+    for (int k = 0; k < N; ++k) {
+      u_[k] = sol.u[k];
+      pi_[k] = sol.pi[k];
+    }
+    const double f = options_.warm_start_floor;
+    for (int k = 0; k < N; ++k) {
+      VecC lam_l, lam_u;
+      lam_l << sol.lam_lbx[k], sol.lam_lbu[k], sol.lam_lg[k];
+      lam_u << sol.lam_ubx[k], sol.lam_ubu[k], sol.lam_ug[k];
+      ineq_[k].warm_start(stage_rows(qp, k, x_[k], u_[k]), lam_l, lam_u, sol.sl[k], sol.su[k],
+                          sol.lam_sl[k], sol.lam_su[k], f);
+    }
+    VecCN lam_l, lam_u;
+    lam_l << sol.lam_lbx[N], sol.lam_lgN;
+    lam_u << sol.lam_ubx[N], sol.lam_ugN;
+    ineqN_.warm_start(terminal_rows(qp, x_[N]), lam_l, lam_u, sol.slN, sol.suN, sol.lam_slN,
+                      sol.lam_suN, f);
+    return;
+  }
+  for (int k = 1; k <= N; ++k) x_[k].setZero();
+  for (int k = 0; k < N; ++k) {
+    u_[k].setZero();
+    pi_[k].setZero();
+    ineq_[k].cold_start(stage_rows(qp, k, x_[k], u_[k]), options_.mu0);
+  }
+  ineqN_.cold_start(terminal_rows(qp, x_[N]), options_.mu0);
+}
+
+template <Dims dm>
+void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
+  double stat = 0.0, eq = 0.0, ineq = 0.0, comp = 0.0;
+  for (int k = 0; k < N; ++k) {
+    ineq_[k].residuals(stage_rows(qp, k, x_[k], u_[k]));
+    e_[k].noalias() = x_[k + 1] - qp.A[k] * x_[k] - qp.B[k] * u_[k] - qp.b[k];
+    eq = std::max(eq, e_[k].cwiseAbs().maxCoeff());
+    ineq = std::max(ineq, ineq_[k].primal_residual_max());
+    comp = std::max(comp, ineq_[k].complementarity_max());
+    stat = std::max(stat, ineq_[k].slack_stationarity_max());
+  }
+  ineqN_.residuals(terminal_rows(qp, x_[N]));
+  ineq = std::max(ineq, ineqN_.primal_residual_max());
+  comp = std::max(comp, ineqN_.complementarity_max());
+  stat = std::max(stat, ineqN_.slack_stationarity_max());
+  // Lagrangian gradient, with the multiplier part lam_u - lam_l as gamma before linearisation
+  for (int k = 0; k <= N; ++k) {
+    if (k < N) {
+      const VecC dual = ineq_[k].lamu - ineq_[k].laml;
+      VecU ru = qp.R[k] * u_[k] + qp.S[k] * x_[k] + qp.r[k] + qp.B[k].transpose() * pi_[k] +
+                qp.D[k].transpose() * dual.template tail<dm.ng>();
+      for (int i = 0; i < dm.nbu; ++i) ru(qp.idxbu[k](i)) += dual(dm.nbx + i);
+      stat = std::max(stat, ru.cwiseAbs().maxCoeff());
+      if (k == 0) continue;
+      VecX rx = qp.Q[k] * x_[k] + qp.S[k].transpose() * u_[k] + qp.q[k] +
+                qp.A[k].transpose() * pi_[k] - pi_[k - 1] +
+                qp.C[k].transpose() * dual.template tail<dm.ng>();
+      for (int i = 0; i < dm.nbx; ++i) rx(qp.idxbx[k](i)) += dual(i);
+      stat = std::max(stat, rx.cwiseAbs().maxCoeff());
+    } else {
+      const VecCN dual = ineqN_.lamu - ineqN_.laml;
+      VecX rx = qp.Q[N] * x_[N] + qp.q[N] - pi_[N - 1] +
+                qp.CN.transpose() * dual.template tail<dm.ngN>();
+      for (int i = 0; i < dm.nbx; ++i) rx(qp.idxbx[N](i)) += dual(i);
+      stat = std::max(stat, rx.cwiseAbs().maxCoeff());
+    }
+  }
+  double comp_sum = ineqN_.complementarity_sum();
+  for (int k = 0; k < N; ++k) comp_sum += ineq_[k].complementarity_sum();
+  stats_.res_stat = stat;
+  stats_.res_eq = eq;
+  stats_.res_ineq = ineq;
+  stats_.res_comp = comp;
+  stats_.mu = n_ineq_ > 0.0 ? comp_sum / n_ineq_ : 0.0;
+}
+
+// Cost gradient plus J' gamma (gamma from the latest linearise), without the dynamics multipliers.
+template <Dims dm>
+void RiccatiIpm<dm>::build_gradients(const OcpQp<dm>& qp) noexcept {
+  for (int k = 0; k < N; ++k) {
+    const VecC& g = ineq_[k].gamma;
+    gu_[k].noalias() = qp.R[k] * u_[k] + qp.S[k] * x_[k] + qp.r[k] +
+                       qp.D[k].transpose() * g.template tail<dm.ng>();
+    for (int i = 0; i < dm.nbu; ++i) gu_[k](qp.idxbu[k](i)) += g(dm.nbx + i);
+    if (k == 0) continue;
+    gx_[k].noalias() = qp.Q[k] * x_[k] + qp.S[k].transpose() * u_[k] + qp.q[k] +
+                       qp.C[k].transpose() * g.template tail<dm.ng>();
+    for (int i = 0; i < dm.nbx; ++i) gx_[k](qp.idxbx[k](i)) += g(i);
+  }
+  const VecCN& g = ineqN_.gamma;
+  gx_[N].noalias() = qp.Q[N] * x_[N] + qp.q[N] + qp.CN.transpose() * g.template tail<dm.ngN>();
+  for (int i = 0; i < dm.nbx; ++i) gx_[N](qp.idxbx[N](i)) += g(i);
+}
+
+// Backward Riccati factorisation of the condensed Newton matrix (depends on the weights w only).
+template <Dims dm>
+bool RiccatiIpm<dm>::factorise(const OcpQp<dm>& qp) noexcept {
+  {
+    const auto& w = ineqN_.w;
+    P_[N] = qp.Q[N];
+    P_[N].noalias() += qp.CN.transpose() * w.template tail<dm.ngN>().asDiagonal() * qp.CN;
+    for (int i = 0; i < dm.nbx; ++i) P_[N](qp.idxbx[N](i), qp.idxbx[N](i)) += w(i);
+  }
+  Mat<nx, nx> PA;
+  Mat<nx, nu> PB;
+  Mat<nu, nx> Sbar;
+  Mat<nu, nu> Rbar;
+  for (int k = N - 1; k >= 0; --k) {
+    const auto& w = ineq_[k].w;
+    const auto wg = w.template tail<dm.ng>().asDiagonal();
+    PA.noalias() = P_[k + 1] * qp.A[k];
+    PB.noalias() = P_[k + 1] * qp.B[k];
+    Rbar = qp.R[k];
+    Rbar.noalias() += qp.B[k].transpose() * PB;
+    Rbar.noalias() += qp.D[k].transpose() * wg * qp.D[k];
+    for (int i = 0; i < dm.nbu; ++i) Rbar(qp.idxbu[k](i), qp.idxbu[k](i)) += w(dm.nbx + i);
+    Rbar_[k].compute(Rbar);
+    if (Rbar_[k].info() != Eigen::Success) return false;
+    Sbar = qp.S[k];
+    Sbar.noalias() += qp.B[k].transpose() * PA;
+    Sbar.noalias() += qp.D[k].transpose() * wg * qp.C[k];
+    K_[k] = -Rbar_[k].solve(Sbar);
+    if (k == 0) break;
+    Mat<nx, nx>& P = P_[k];
+    P = qp.Q[k];
+    P.noalias() += qp.A[k].transpose() * PA;
+    P.noalias() += qp.C[k].transpose() * wg * qp.C[k];
+    for (int i = 0; i < dm.nbx; ++i) P(qp.idxbx[k](i), qp.idxbx[k](i)) += w(i);
+    P.noalias() += Sbar.transpose() * K_[k];
+    P = 0.5 * (P + P.transpose()).eval();
+  }
+  return true;
+}
+
+// Right-hand side sweep and forward pass: the step (dx, du) and the new dynamics multipliers.
+template <Dims dm>
+void RiccatiIpm<dm>::solve_newton(const OcpQp<dm>& qp) noexcept {
+  build_gradients(qp);
+  p_[N] = gx_[N];
+  VecX v;
+  VecU rbar;
+  for (int k = N - 1; k >= 0; --k) {
+    v.noalias() = P_[k + 1] * e_[k];
+    v += p_[k + 1];
+    rbar.noalias() = gu_[k] + qp.B[k].transpose() * v;
+    kff_[k] = -Rbar_[k].solve(rbar);
+    if (k == 0) break;
+    p_[k].noalias() = gx_[k] + qp.A[k].transpose() * v + K_[k].transpose() * rbar;
+  }
+  dx_[0].setZero();
+  for (int k = 0; k < N; ++k) {
+    du_[k].noalias() = K_[k] * dx_[k] + kff_[k];
+    // e_ is x_{k+1} - A x - B u - b, so the linearised dynamics give dx_{k+1} = A dx + B du - e
+    dx_[k + 1].noalias() = qp.A[k] * dx_[k] + qp.B[k] * du_[k] - e_[k];
+    pi_new_[k].noalias() = P_[k + 1] * dx_[k + 1] + p_[k + 1];
+  }
+  for (int k = 0; k < N; ++k) ineq_[k].recover(stage_rows(qp, k, dx_[k], du_[k]));
+  {
+    VecCN dc;
+    for (int i = 0; i < dm.nbx; ++i) dc(i) = dx_[N](qp.idxbx[N](i));
+    dc.template tail<dm.ngN>().noalias() = qp.CN * dx_[N];
+    ineqN_.recover(dc);
+  }
+}
+
+template <Dims dm>
+double RiccatiIpm<dm>::max_step() const noexcept {
+  double a = ineqN_.max_step(1.0);
+  for (int k = 0; k < N; ++k) a = ineq_[k].max_step(a);
+  return a;
+}
+
+template <Dims dm>
+double RiccatiIpm<dm>::complementarity_after(double alpha) const noexcept {
+  double s = ineqN_.complementarity_after(alpha);
+  for (int k = 0; k < N; ++k) s += ineq_[k].complementarity_after(alpha);
+  return s;
+}
+
+template <Dims dm>
+bool RiccatiIpm<dm>::step_finite() const noexcept {
+  bool ok = ineqN_.step_finite();
+  for (int k = 0; k < N; ++k)
+    ok = ok && ineq_[k].step_finite() && du_[k].allFinite() && dx_[k + 1].allFinite() &&
+         pi_new_[k].allFinite();
+  return ok;
+}
+
+template <Dims dm>
+void RiccatiIpm<dm>::take_step(double alpha) noexcept {
+  for (int k = 0; k < N; ++k) {
+    x_[k + 1] += alpha * dx_[k + 1];
+    u_[k] += alpha * du_[k];
+    pi_[k] += alpha * (pi_new_[k] - pi_[k]);
+    ineq_[k].take_step(alpha);
+  }
+  ineqN_.take_step(alpha);
+}
+
+template <Dims dm>
+void RiccatiIpm<dm>::export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) const noexcept {
+  double obj = 0.0;
+  for (int k = 0; k < N; ++k) {
+    const auto& in = ineq_[k];
+    sol.x[k] = x_[k];
+    sol.u[k] = u_[k];
+    sol.pi[k] = pi_[k];
+    const VecC laml = in.ml.cwiseProduct(in.laml), lamu = in.mu.cwiseProduct(in.lamu);
+    sol.lam_lbx[k] = laml.template head<dm.nbx>();
+    sol.lam_ubx[k] = lamu.template head<dm.nbx>();
+    sol.lam_lbu[k] = laml.template segment<dm.nbu>(dm.nbx);
+    sol.lam_ubu[k] = lamu.template segment<dm.nbu>(dm.nbx);
+    sol.lam_lg[k] = laml.template tail<dm.ng>();
+    sol.lam_ug[k] = lamu.template tail<dm.ng>();
+    sol.sl[k] = in.reported_sl();
+    sol.su[k] = in.reported_su();
+    sol.lam_sl[k] = in.msl.cwiseProduct(in.lamsl);
+    sol.lam_su[k] = in.msu.cwiseProduct(in.lamsu);
+    obj += 0.5 * x_[k].dot(qp.Q[k] * x_[k]) + u_[k].dot(qp.S[k] * x_[k]) +
+           0.5 * u_[k].dot(qp.R[k] * u_[k]) + qp.q[k].dot(x_[k]) + qp.r[k].dot(u_[k]) +
+           in.slack_cost();
+  }
+  sol.x[N] = x_[N];
+  const VecCN laml = ineqN_.ml.cwiseProduct(ineqN_.laml), lamu = ineqN_.mu.cwiseProduct(ineqN_.lamu);
+  sol.lam_lbx[N] = laml.template head<dm.nbx>();
+  sol.lam_ubx[N] = lamu.template head<dm.nbx>();
+  sol.lam_lgN = laml.template tail<dm.ngN>();
+  sol.lam_ugN = lamu.template tail<dm.ngN>();
+  sol.slN = ineqN_.reported_sl();
+  sol.suN = ineqN_.reported_su();
+  sol.lam_slN = ineqN_.msl.cwiseProduct(ineqN_.lamsl);
+  sol.lam_suN = ineqN_.msu.cwiseProduct(ineqN_.lamsu);
+  obj += 0.5 * x_[N].dot(qp.Q[N] * x_[N]) + qp.q[N].dot(x_[N]) + ineqN_.slack_cost();
+  sol.objective = obj;
+}
+
+template <Dims dm>
+Status RiccatiIpm<dm>::solve(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexcept {
+  stats_ = IpmStats{};
+  auto fail = [&](Status s) {
+    make_safe(qp, sol);
+    stats_.status = s;
+    return s;
+  };
+  if (!data_finite(qp)) return fail(Status::nonfinite_input);
+  if (!load(qp)) return fail(Status::infeasible);
+  if (options_.warm_start) make_safe(qp, sol);
+  start(qp, sol);
+  const double tau = options_.fraction_to_boundary;
+  Status status = Status::max_iterations;
+  for (int it = 0;; ++it) {
+    evaluate_residuals(qp);
+    stats_.iterations = it;
+    if (stats_.res_stat <= options_.tol_stat && stats_.res_eq <= options_.tol_eq &&
+        stats_.res_ineq <= options_.tol_ineq && stats_.res_comp <= options_.tol_comp) {
+      status = Status::success;
+      break;
+    }
+    if (it >= options_.max_iterations) break;
+    // predictor (affine scaling) step
+    for (auto& in : ineq_) in.linearise(0.0, false);
+    ineqN_.linearise(0.0, false);
+    if (!factorise(qp)) {
+      status = Status::numerical_failure;
+      break;
+    }
+    solve_newton(qp);
+    if (!step_finite()) {
+      status = Status::numerical_failure;
+      break;
+    }
+    const double mu = stats_.mu;
+    const double alpha_aff = max_step();
+    const double mu_aff = n_ineq_ > 0.0 ? complementarity_after(alpha_aff) / n_ineq_ : 0.0;
+    const double ratio = mu > 0.0 ? mu_aff / mu : 0.0;
+    const double sigma = std::clamp(ratio * ratio * ratio, 0.0, 1.0);
+    // centring-corrector step with the same factorisation
+    for (auto& in : ineq_) {
+      in.store_second_order_term();
+      in.linearise(sigma * mu, true);
+    }
+    ineqN_.store_second_order_term();
+    ineqN_.linearise(sigma * mu, true);
+    solve_newton(qp);
+    if (!step_finite()) {
+      status = Status::numerical_failure;
+      break;
+    }
+    take_step(std::min(1.0, tau * max_step()));
+    double dual = ineqN_.dual_max();
+    for (const auto& in : ineq_) dual = std::max(dual, in.dual_max());
+    if (dual > options_.infeasibility_dual_bound) {
+      evaluate_residuals(qp);
+      stats_.iterations = it + 1;
+      status = Status::infeasible;
+      break;
+    }
+  }
+  export_solution(qp, sol);
+  stats_.status = status;
+  return status;
+}
+
+}  // namespace ocpgen::qp

@@ -1,0 +1,253 @@
+#pragma once
+// The inequalities of one stage inside the interior-point method: the stacked rows
+// c = [x[idxbx]; u[idxbu]; C x + D u], their slack variables t, multipliers lam and the soft-row
+// slacks sl, su. It knows nothing about x and u: the solver hands it c (and the step of c) and
+// receives the diagonal weights w and the gradient terms gamma of the condensed Newton system.
+//
+// Each present bound is one inequality in HPIPM form (Frison & Diehl 2020, sec. 3):
+//   lower  c - lb + sl - tl = 0,  upper  ub - c + su - tu = 0,  tl, tu, sl, su >= 0,
+//   lam .* t = sigma mu (perturbed complementarity; Nocedal & Wright 14.2).
+// Eliminating dt, dlam and then the soft slacks row by row (their Hessian is diagonal) leaves
+//   (H + J' diag(w) J) dz + dyn' pi = -(grad f + J' gamma),
+// with J = dc/dz; gamma already holds the multiplier term lam_u - lam_l.
+// Absent sides (infinite bounds, the x-box of stage 0) carry mask 0 and stay out of every sum.
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+namespace ocpgen::qp {
+
+template <int nc, int ns>
+struct StageInequalities {
+  using VecC = Eigen::Matrix<double, nc, 1>;
+  using VecS = Eigen::Matrix<double, ns, 1>;
+
+  // data: finite stand-ins for the bounds (0 where absent), masks (1 = side present)
+  VecC lb, ub, ml, mu;
+  Eigen::Matrix<int, ns, 1> row;  // stacked row of soft slack j
+  VecS Zl, Zu, zl, zu, msl, msu;
+  // iterate
+  VecC tl, tu, laml, lamu;
+  VecS sl, su, lamsl, lamsu;
+  // linearisation at the iterate
+  VecC rgl, rgu;  // primal residuals g(z) - t
+  VecS rsl, rsu;  // stationarity of the soft slacks
+  VecC rcl, rcu, Wl, Wu, rhol, rhou;  // complementarity residual, lam/t, (rc + lam rg)/t
+  VecS rcsl, rcsu, Wsl, Wsu, rhosl, rhosu, dl, du;
+  VecC w, gamma;
+  // step and Mehrotra's second-order term dlam_aff .* dt_aff
+  VecC dtl, dtu, dlaml, dlamu, corrl, corru;
+  VecS dsl, dsu, dlamsl, dlamsu, corrsl, corrsu;
+
+  // Sets bounds and masks; `present` masks whole rows (stage 0's x-boxes). Returns false if a hard
+  // row has lb > ub.
+  template <class Lb, class Ub, class Present, class Idx, class W>
+  bool load(const Lb& lower, const Ub& upper, const Present& present, int soft_offset,
+            const Idx& idxs, const W& Zl_, const W& Zu_, const W& zl_, const W& zu_) noexcept {
+    bool consistent = true;
+    for (int i = 0; i < nc; ++i) {
+      const bool has_l = present(i) != 0.0 && std::isfinite(lower(i));
+      const bool has_u = present(i) != 0.0 && std::isfinite(upper(i));
+      ml(i) = has_l ? 1.0 : 0.0;
+      mu(i) = has_u ? 1.0 : 0.0;
+      lb(i) = has_l ? lower(i) : 0.0;
+      ub(i) = has_u ? upper(i) : 0.0;
+    }
+    for (int j = 0; j < ns; ++j) {
+      row(j) = soft_offset + idxs(j);
+      msl(j) = ml(row(j));
+      msu(j) = mu(row(j));
+      Zl(j) = Zl_(j);
+      Zu(j) = Zu_(j);
+      zl(j) = zl_(j);
+      zu(j) = zu_(j);
+    }
+    for (int i = 0; i < nc; ++i) {
+      bool soft = false;
+      for (int j = 0; j < ns; ++j) soft = soft || row(j) == i;
+      if (!soft && ml(i) * mu(i) != 0.0 && lb(i) > ub(i)) consistent = false;
+    }
+    return consistent;
+  }
+
+  double count() const noexcept { return ml.sum() + mu.sum() + msl.sum() + msu.sum(); }
+
+  // Cold start: slacks t at least 1 (or the current distance to the bound), lam = mu0 / t.
+  void cold_start(const VecC& c, double mu0) noexcept {
+    sl = VecS::Ones();
+    su = VecS::Ones();
+    lamsl = mu0 * VecS::Ones();
+    lamsu = lamsl;
+    VecC sls = scatter(msl.cwiseProduct(sl)), sus = scatter(msu.cwiseProduct(su));
+    for (int i = 0; i < nc; ++i) {
+      tl(i) = std::max(c(i) - lb(i) + sls(i), 1.0);
+      tu(i) = std::max(ub(i) - c(i) + sus(i), 1.0);
+      laml(i) = ml(i) * mu0 / tl(i);
+      lamu(i) = mu(i) * mu0 / tu(i);
+    }
+  }
+
+  // Warm start from a previous solution: every positive quantity floored at `floor`.
+  template <class L, class U, class SL, class SU, class LSL, class LSU>
+  void warm_start(const VecC& c, const L& lam_l, const U& lam_u, const SL& sl_, const SU& su_,
+                  const LSL& lam_sl, const LSU& lam_su, double floor) noexcept {
+    for (int j = 0; j < ns; ++j) {
+      sl(j) = std::max(sl_(j), floor);
+      su(j) = std::max(su_(j), floor);
+      lamsl(j) = std::max(lam_sl(j), floor);
+      lamsu(j) = std::max(lam_su(j), floor);
+    }
+    VecC sls = scatter(msl.cwiseProduct(sl)), sus = scatter(msu.cwiseProduct(su));
+    for (int i = 0; i < nc; ++i) {
+      tl(i) = std::max(c(i) - lb(i) + sls(i), floor);
+      tu(i) = std::max(ub(i) - c(i) + sus(i), floor);
+      laml(i) = ml(i) * std::max(lam_l(i), floor);
+      lamu(i) = mu(i) * std::max(lam_u(i), floor);
+    }
+  }
+
+  // Residuals at the iterate given c = J z. Returns nothing; read rgl, rgu, rsl, rsu.
+  void residuals(const VecC& c) noexcept {
+    const VecC sls = scatter(msl.cwiseProduct(sl)), sus = scatter(msu.cwiseProduct(su));
+    rgl = ml.cwiseProduct(c - lb + sls - tl);
+    rgu = mu.cwiseProduct(ub - c + sus - tu);
+    for (int j = 0; j < ns; ++j) {
+      rsl(j) = msl(j) * (Zl(j) * sl(j) + zl(j) - laml(row(j)) - lamsl(j));
+      rsu(j) = msu(j) * (Zu(j) * su(j) + zu(j) - lamu(row(j)) - lamsu(j));
+    }
+  }
+
+  double complementarity_sum() const noexcept {
+    return ml.dot(laml.cwiseProduct(tl)) + mu.dot(lamu.cwiseProduct(tu)) +
+           msl.dot(lamsl.cwiseProduct(sl)) + msu.dot(lamsu.cwiseProduct(su));
+  }
+  double complementarity_max() const noexcept {
+    return std::max(max_abs(ml.cwiseProduct(laml).cwiseProduct(tl)) ,
+                    std::max(max_abs(mu.cwiseProduct(lamu).cwiseProduct(tu)),
+                             std::max(max_abs(msl.cwiseProduct(lamsl).cwiseProduct(sl)),
+                                      max_abs(msu.cwiseProduct(lamsu).cwiseProduct(su)))));
+  }
+  double primal_residual_max() const noexcept { return std::max(max_abs(rgl), max_abs(rgu)); }
+  double slack_stationarity_max() const noexcept { return std::max(max_abs(rsl), max_abs(rsu)); }
+  double dual_max() const noexcept {
+    return std::max(std::max(max_abs(laml), max_abs(lamu)),
+                    std::max(max_abs(lamsl), max_abs(lamsu)));
+  }
+
+  // Builds w and gamma for target complementarity sigma_mu; with `corrector`, adds Mehrotra's
+  // second-order term (Mehrotra 1992; Nocedal & Wright eq. 14.35).
+  void linearise(double sigma_mu, bool corrector) noexcept {
+    const double c2 = corrector ? 1.0 : 0.0;
+    rcl = ml.cwiseProduct(laml.cwiseProduct(tl) + c2 * corrl - VecC::Constant(sigma_mu));
+    rcu = mu.cwiseProduct(lamu.cwiseProduct(tu) + c2 * corru - VecC::Constant(sigma_mu));
+    rcsl = msl.cwiseProduct(lamsl.cwiseProduct(sl) + c2 * corrsl - VecS::Constant(sigma_mu));
+    rcsu = msu.cwiseProduct(lamsu.cwiseProduct(su) + c2 * corrsu - VecS::Constant(sigma_mu));
+    Wl = ml.cwiseProduct(laml.cwiseQuotient(tl));
+    Wu = mu.cwiseProduct(lamu.cwiseQuotient(tu));
+    Wsl = msl.cwiseProduct(lamsl.cwiseQuotient(sl));
+    Wsu = msu.cwiseProduct(lamsu.cwiseQuotient(su));
+    rhol = (rcl + laml.cwiseProduct(rgl)).cwiseQuotient(tl);
+    rhou = (rcu + lamu.cwiseProduct(rgu)).cwiseQuotient(tu);
+    rhosl = rcsl.cwiseQuotient(sl);
+    rhosu = rcsu.cwiseQuotient(su);
+    VecC wl = Wl, wu = Wu, hl = rhol, hu = rhou;
+    for (int j = 0; j < ns; ++j) {
+      const int i = row(j);
+      // soft slack elimination: d sl = -(rsl + rhol + rhosl + Wl dc) / (Zl + Wl + Wsl)
+      dl(j) = Zl(j) + Wl(i) + Wsl(j) + (1.0 - msl(j));
+      du(j) = Zu(j) + Wu(i) + Wsu(j) + (1.0 - msu(j));
+      hl(i) -= msl(j) * Wl(i) * (rsl(j) + rhol(i) + rhosl(j)) / dl(j);
+      hu(i) -= msu(j) * Wu(i) * (rsu(j) + rhou(i) + rhosu(j)) / du(j);
+      wl(i) -= msl(j) * Wl(i) * Wl(i) / dl(j);
+      wu(i) -= msu(j) * Wu(i) * Wu(i) / du(j);
+    }
+    w = wl + wu;
+    gamma = lamu - laml + hl - hu;
+  }
+
+  // Recovers the step of every inequality quantity from dc = J dz.
+  void recover(const VecC& dc) noexcept {
+    for (int j = 0; j < ns; ++j) {
+      const int i = row(j);
+      dsl(j) = -msl(j) * (rsl(j) + rhol(i) + rhosl(j) + Wl(i) * dc(i)) / dl(j);
+      dsu(j) = -msu(j) * (rsu(j) + rhou(i) + rhosu(j) - Wu(i) * dc(i)) / du(j);
+    }
+    dtl = ml.cwiseProduct(dc + scatter(dsl) + rgl);
+    dtu = mu.cwiseProduct(-dc + scatter(dsu) + rgu);
+    dlaml = -(rcl + laml.cwiseProduct(dtl)).cwiseQuotient(tl);
+    dlamu = -(rcu + lamu.cwiseProduct(dtu)).cwiseQuotient(tu);
+    dlamsl = -(rcsl + lamsl.cwiseProduct(dsl)).cwiseQuotient(sl);
+    dlamsu = -(rcsu + lamsu.cwiseProduct(dsu)).cwiseQuotient(su);
+  }
+
+  // Largest alpha <= a_max keeping every t, lam, s positive (masked entries have zero steps).
+  double max_step(double a) const noexcept {
+    a = ratio(tl, dtl, a);
+    a = ratio(tu, dtu, a);
+    a = ratio(laml, dlaml, a);
+    a = ratio(lamu, dlamu, a);
+    a = ratio(sl, dsl, a);
+    a = ratio(su, dsu, a);
+    a = ratio(lamsl, dlamsl, a);
+    return ratio(lamsu, dlamsu, a);
+  }
+
+  double complementarity_after(double a) const noexcept {
+    return ml.dot((tl + a * dtl).cwiseProduct(laml + a * dlaml)) +
+           mu.dot((tu + a * dtu).cwiseProduct(lamu + a * dlamu)) +
+           msl.dot((sl + a * dsl).cwiseProduct(lamsl + a * dlamsl)) +
+           msu.dot((su + a * dsu).cwiseProduct(lamsu + a * dlamsu));
+  }
+
+  void store_second_order_term() noexcept {
+    corrl = dtl.cwiseProduct(dlaml);
+    corru = dtu.cwiseProduct(dlamu);
+    corrsl = dsl.cwiseProduct(dlamsl);
+    corrsu = dsu.cwiseProduct(dlamsu);
+  }
+
+  bool step_finite() const noexcept {
+    return dtl.allFinite() && dtu.allFinite() && dlaml.allFinite() && dlamu.allFinite() &&
+           dsl.allFinite() && dsu.allFinite() && dlamsl.allFinite() && dlamsu.allFinite();
+  }
+
+  void take_step(double a) noexcept {
+    tl += a * dtl;
+    tu += a * dtu;
+    laml += a * dlaml;
+    lamu += a * dlamu;
+    sl += a * dsl;
+    su += a * dsu;
+    lamsl += a * dlamsl;
+    lamsu += a * dlamsu;
+  }
+
+  // Soft slacks as reported (0 where the side is absent).
+  VecS reported_sl() const noexcept { return msl.cwiseProduct(sl); }
+  VecS reported_su() const noexcept { return msu.cwiseProduct(su); }
+
+  double slack_cost() const noexcept {
+    const VecS s_l = reported_sl(), s_u = reported_su();
+    return 0.5 * s_l.dot(Zl.cwiseProduct(s_l)) + zl.dot(s_l) + 0.5 * s_u.dot(Zu.cwiseProduct(s_u)) +
+           zu.dot(s_u);
+  }
+
+ private:
+  VecC scatter(const VecS& v) const noexcept {
+    VecC out = VecC::Zero();
+    for (int j = 0; j < ns; ++j) out(row(j)) += v(j);
+    return out;
+  }
+  template <class V>
+  static double max_abs(const V& v) noexcept {
+    return v.size() == 0 ? 0.0 : v.cwiseAbs().maxCoeff();
+  }
+  template <class V>
+  static double ratio(const V& v, const V& dv, double a) noexcept {
+    for (int i = 0; i < v.size(); ++i)
+      if (dv(i) < 0.0) a = std::min(a, -v(i) / dv(i));
+    return a;
+  }
+};
+
+}  // namespace ocpgen::qp

@@ -1,0 +1,107 @@
+#pragma once
+// RtiSolver: the QP at the current iterate (x_k, u_k). Dynamics from the integrator's
+// sensitivities, b_k = phi(x_k, u_k) - x_{k+1}; Gauss-Newton cost blocks from the residual
+// Jacobians, [Q S'; S R] = J' W J and [q; r] = J' W r (Bock 1983; Diehl et al. 2005, sec. 3.2);
+// path constraints h + C dx + D du within [lh, uh]; boxes shifted by the iterate.
+#include <cmath>
+
+#include "ocpgen/rti.hpp"
+
+namespace ocpgen {
+
+template <OcpModel M>
+Status RtiSolver<M>::linearise() noexcept {
+  for (int k = 0; k < N; ++k) {
+    const Status s = integrator_.integrate(warm_[k], x_[k].data(), u_[k].data(), p_[k].data(),
+                                           qp_.b[k].data(), qp_.A[k].data(), qp_.B[k].data());
+    if (s != Status::success) return s;
+    for (int i = 0; i < nx; ++i) qp_.b[k](i) -= x_[k + 1][i];
+    if (!linearise_stage(k)) return Status::numerical_failure;
+  }
+  return linearise_terminal() ? Status::success : Status::numerical_failure;
+}
+
+template <OcpModel M>
+bool RtiSolver<M>::linearise_stage(int k) noexcept {
+  constexpr int ny = M::ny;
+  const double* x = x_[k].data();
+  const double* u = u_[k].data();
+  const double* p = p_[k].data();
+  qp::Vec<ny> r, w;
+  qp::Mat<ny, nx> Jx;
+  qp::Mat<ny, nu> Ju;
+  M::stage_residual(x, u, p, r.data(), Jx.data(), Ju.data());
+  M::stage_weights(p, w.data());
+  const qp::Mat<ny, nx> WJx = w.asDiagonal() * Jx;
+  const qp::Mat<ny, nu> WJu = w.asDiagonal() * Ju;
+  qp_.Q[k].noalias() = Jx.transpose() * WJx;
+  qp_.S[k].noalias() = Ju.transpose() * WJx;
+  qp_.R[k].noalias() = Ju.transpose() * WJu;
+  qp_.q[k].noalias() = WJx.transpose() * r;
+  qp_.r[k].noalias() = WJu.transpose() * r;
+  qp_.Q[k].diagonal().array() += options_.hessian_regularisation;
+  qp_.R[k].diagonal().array() += options_.hessian_regularisation;
+
+  qp::Vec<nh> lh, uh;
+  M::stage_constraint(x, u, p, h_[k].data(), qp_.C[k].data(), qp_.D[k].data());
+  M::stage_constraint_bounds(p, lh.data(), uh.data());
+  for (int i = 0; i < nh; ++i) {
+    qp_.lg[k](i) = lh(i) - h_[k][i];
+    qp_.ug[k](i) = uh(i) - h_[k][i];
+  }
+  M::stage_slack_weights(p, qp_.zl[k].data(), qp_.zu[k].data(), qp_.Zl[k].data(),
+                         qp_.Zu[k].data());
+  if (k > 0) {  // x_0 is fixed by the embedding: its bounds are not the QP's business
+    qp::Vec<M::nbx> lb, ub;
+    M::state_bounds(p, lb.data(), ub.data());
+    for (int i = 0; i < M::nbx; ++i) {
+      qp_.lbx[k](i) = lb(i) - x[M::idxbx[i]];
+      qp_.ubx[k](i) = ub(i) - x[M::idxbx[i]];
+    }
+  }
+  qp::Vec<M::nbu> lb, ub;
+  M::control_bounds(p, lb.data(), ub.data());
+  for (int i = 0; i < M::nbu; ++i) {
+    qp_.lbu[k](i) = lb(i) - u[M::idxbu[i]];
+    qp_.ubu[k](i) = ub(i) - u[M::idxbu[i]];
+  }
+  return all_finite(r.data(), ny) && all_finite(Jx.data(), ny * nx) &&
+         all_finite(Ju.data(), ny * nu) && all_finite(w.data(), ny) &&
+         all_finite(h_[k].data(), nh) && all_finite(qp_.C[k].data(), nh * nx) &&
+         all_finite(qp_.D[k].data(), nh * nu);
+}
+
+template <OcpModel M>
+bool RtiSolver<M>::linearise_terminal() noexcept {
+  constexpr int nyN = M::nyN;
+  const double* x = x_[N].data();
+  const double* p = p_[N].data();
+  qp::Vec<nyN> r, w;
+  qp::Mat<nyN, nx> Jx;
+  M::terminal_residual(x, p, r.data(), Jx.data());
+  M::terminal_weights(p, w.data());
+  const qp::Mat<nyN, nx> WJx = w.asDiagonal() * Jx;
+  qp_.Q[N].noalias() = Jx.transpose() * WJx;
+  qp_.q[N].noalias() = WJx.transpose() * r;
+  qp_.Q[N].diagonal().array() += options_.hessian_regularisation;
+
+  qp::Vec<nhN> lh, uh;
+  M::terminal_constraint(x, p, hN_.data(), qp_.CN.data());
+  M::terminal_constraint_bounds(p, lh.data(), uh.data());
+  for (int i = 0; i < nhN; ++i) {
+    qp_.lgN(i) = lh(i) - hN_[i];
+    qp_.ugN(i) = uh(i) - hN_[i];
+  }
+  M::terminal_slack_weights(p, qp_.zlN.data(), qp_.zuN.data(), qp_.ZlN.data(), qp_.ZuN.data());
+  qp::Vec<M::nbx> lb, ub;
+  M::state_bounds(p, lb.data(), ub.data());
+  for (int i = 0; i < M::nbx; ++i) {
+    qp_.lbx[N](i) = lb(i) - x[M::idxbx[i]];
+    qp_.ubx[N](i) = ub(i) - x[M::idxbx[i]];
+  }
+  return all_finite(r.data(), nyN) && all_finite(Jx.data(), nyN * nx) &&
+         all_finite(w.data(), nyN) && all_finite(hN_.data(), nhN) &&
+         all_finite(qp_.CN.data(), nhN * nx);
+}
+
+}  // namespace ocpgen

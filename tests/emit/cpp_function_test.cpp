@@ -1,0 +1,81 @@
+// The C++ function emitter's text: exact numbers, determinism, dead-node removal, shared
+// subexpressions, readable names, and errors for missing inputs.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <limits>
+
+#include "emit/cpp_function.hpp"
+#include "test_functions.hpp"
+
+namespace ocpgen::emit {
+namespace {
+
+using expr::Expr;
+using expr::Graph;
+
+TEST(CppNumber, PrintsEveryDoubleExactlyAsAFloatingLiteral) {
+  EXPECT_EQ(cpp_number(2.0), "2.0");
+  EXPECT_EQ(cpp_number(0.1), "0.10000000000000001");
+  EXPECT_EQ(cpp_number(1e-20), "9.9999999999999995e-21");  // fixed-point would print 0
+  EXPECT_EQ(cpp_number(-1.5), "(-1.5)");
+  EXPECT_EQ(cpp_number(std::numeric_limits<double>::infinity()), "std::numeric_limits<double>::infinity()");
+  for (double v : {0.1, 1.0 / 3.0, 6.02214076e23, 4.9e-324}) {
+    const std::string s = cpp_number(v);
+    EXPECT_EQ(std::strtod(s.c_str(), nullptr), v) << s;
+  }
+}
+
+TEST(CppIdentifier, SanitisesModelSymbols) {
+  EXPECT_EQ(cpp_identifier("x_ref[3]"), "x_ref_3");
+  EXPECT_EQ(cpp_identifier("obstacle_center[0,2]"), "obstacle_center_0_2");
+  EXPECT_EQ(cpp_identifier("3d"), "v3d");
+}
+
+CppFunction small(Graph& g) {
+  const Expr x = g.variable("x0"), y = g.variable("x1");
+  const Expr s = sin(x * y);
+  g.set_name(s, "lift");
+  [[maybe_unused]] const Expr dead = exp(x) * 12345.0;
+  return {"small", {{"x", {x, y}}, {"unused", {g.variable("q")}}}, {{"out", {s + s * s, 0.25, x}, ""}}, "", "inline", ""};
+}
+
+TEST(EmitFunction, SharesSubexpressionsDropsDeadNodesAndNamesTemporaries) {
+  Graph g;
+  const std::string text = emit_function(small(g));
+  EXPECT_NE(text.find("inline void small(const double* x, [[maybe_unused]] const double* unused, double* out) noexcept {"),
+            std::string::npos) << text;
+  EXPECT_EQ(text.find("12345"), std::string::npos) << "dead node emitted:\n" << text;
+  EXPECT_EQ(text.find("std::exp"), std::string::npos);
+  EXPECT_NE(text.find("const double t_lift = std::sin("), std::string::npos) << text;
+  EXPECT_NE(text.find("(t_lift * t_lift)"), std::string::npos) << text;
+  EXPECT_NE(text.find("out[1] = 0.25;"), std::string::npos) << text;
+  EXPECT_NE(text.find("out[2] = x[0];"), std::string::npos) << text;
+  // sin appears once: the subexpression is shared, not repeated.
+  EXPECT_EQ(text.find("std::sin"), text.rfind("std::sin"));
+}
+
+TEST(EmitFunction, IsDeterministic) {
+  Graph g1, g2;
+  EXPECT_EQ(emit_function(small(g1)), emit_function(small(g2)));
+  Graph a, b;
+  const test::TestFunctions ta = test::build_test_functions(a), tb = test::build_test_functions(b);
+  for (std::size_t k = 0; k < ta.functions.size(); ++k) EXPECT_EQ(emit_function(ta.functions[k]), emit_function(tb.functions[k]));
+}
+
+TEST(EmitFunction, RejectsAVariableNoInputProvides) {
+  Graph g;
+  const Expr x = g.variable("x"), y = g.variable("y");
+  EXPECT_THROW(emit_function({"f", {{"x", {x}}}, {{"out", {x + y}, ""}}, "", "inline", ""}), std::invalid_argument);
+}
+
+TEST(EmitSparsity, WritesCompressedColumnsAsConstexprArrays) {
+  ad::Sparsity s{3, 2, {0, 2, 3}, {0, 2, 1}};
+  EXPECT_EQ(emit_sparsity("J", s),
+            "// J: 3 x 2, 3 structural nonzeros, compressed columns\n"
+            "static constexpr std::array<int, 3> J_col_start = {0, 2, 3};\n"
+            "static constexpr std::array<int, 3> J_row = {0, 2, 1};\n");
+}
+
+}  // namespace
+}  // namespace ocpgen::emit

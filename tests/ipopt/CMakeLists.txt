@@ -1,0 +1,11 @@
+# The Ipopt reference on hand-written models (models/): a linear-quadratic one with a closed-form
+# optimum and a nonlinear pendulum swing-up with bounds, hard and soft rows.
+foreach(name lq_optimum derivative_check pendulum_solution solve_main)
+  ocpgen_add_test(ipopt_${name}_test SOURCES ${name}_test.cpp LIBS ocpgen_reference)
+endforeach()
+
+# A stand-in for the generator's <name>_reference.cpp, run as a program by the solve_main test.
+add_executable(pendulum_reference pendulum_reference.cpp)
+target_link_libraries(pendulum_reference PRIVATE ocpgen_reference)
+ocpgen_warnings(pendulum_reference)
+add_dependencies(ipopt_solve_main_test pendulum_reference)

@@ -1,0 +1,132 @@
+#pragma once
+// Reader for the ocpqp-text format of shared/data/qp/README.md (test and benchmark support, host
+// code: allocates and throws). Entries are kept by name: file-level ones in `global`, the ones
+// after the k-th `STAGE` header in `stages[k]`.
+#include <fstream>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ocpgen/qp/ocp_qp.hpp"
+
+namespace ocpgen::qp::test {
+
+struct TextEntry {
+  int rows = 0, cols = 0;
+  std::vector<double> values;  // row-major
+  double operator()(int i, int j = 0) const { return values.at(i * cols + j); }
+};
+using TextEntries = std::map<std::string, TextEntry>;
+
+struct OcpQpText {
+  TextEntries global;
+  std::vector<TextEntries> stages;
+};
+
+inline OcpQpText read_ocpqp_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  OcpQpText out;
+  std::string token;
+  while (in >> token) {
+    if (token[0] == '#') {
+      std::getline(in, token);
+      continue;
+    }
+    if (token == "FORMAT") {
+      std::getline(in, token);
+      continue;
+    }
+    if (token == "END") break;
+    TextEntry e;
+    if (!(in >> e.rows >> e.cols)) throw std::runtime_error("bad entry header " + token);
+    e.values.resize(static_cast<std::size_t>(e.rows) * e.cols);
+    for (double& v : e.values) {
+      std::string number;
+      in >> number;
+      v = std::strtod(number.c_str(), nullptr);
+    }
+    if (!in) throw std::runtime_error("truncated entry " + token);
+    if (token == "STAGE") out.stages.emplace_back();
+    (out.stages.empty() ? out.global : out.stages.back())[token] = std::move(e);
+  }
+  return out;
+}
+
+inline const TextEntry& entry(const TextEntries& entries, const std::string& name) {
+  auto it = entries.find(name);
+  if (it == entries.end()) throw std::runtime_error("missing entry " + name);
+  return it->second;
+}
+
+template <class M>
+void copy_entry(const TextEntries& entries, const std::string& name, M& m) {
+  const TextEntry& e = entry(entries, name);
+  if (e.rows != m.rows() || (m.cols() != 1 && e.cols != m.cols()))
+    throw std::runtime_error("size mismatch in " + name);
+  for (int i = 0; i < m.rows(); ++i)
+    for (int j = 0; j < m.cols(); ++j) m(i, j) = static_cast<typename M::Scalar>(e(i, j));
+}
+
+// Fills qp from the file; stage k < dm.N takes the file's stage source(k) (so a longer horizon can
+// repeat stages), stage dm.N the file's terminal stage.
+template <Dims dm, class Source>
+void fill_ocp_qp(const OcpQpText& text, OcpQp<dm>& qp, Source source) {
+  copy_entry(text.global, "x0", qp.x0);
+  const TextEntries& last = text.stages.back();
+  for (int k = 0; k < dm.N; ++k) {
+    const TextEntries& s = text.stages.at(source(k));
+    copy_entry(s, "A", qp.A[k]);
+    copy_entry(s, "B", qp.B[k]);
+    copy_entry(s, "b", qp.b[k]);
+    copy_entry(s, "Q", qp.Q[k]);
+    copy_entry(s, "S", qp.S[k]);
+    copy_entry(s, "R", qp.R[k]);
+    copy_entry(s, "q", qp.q[k]);
+    copy_entry(s, "r", qp.r[k]);
+    copy_entry(s, "idxbx", qp.idxbx[k]);
+    copy_entry(s, "lbx", qp.lbx[k]);
+    copy_entry(s, "ubx", qp.ubx[k]);
+    copy_entry(s, "idxbu", qp.idxbu[k]);
+    copy_entry(s, "lbu", qp.lbu[k]);
+    copy_entry(s, "ubu", qp.ubu[k]);
+    copy_entry(s, "C", qp.C[k]);
+    copy_entry(s, "D", qp.D[k]);
+    copy_entry(s, "lg", qp.lg[k]);
+    copy_entry(s, "ug", qp.ug[k]);
+    copy_entry(s, "idxs_g", qp.idxs[k]);
+    copy_entry(s, "Zl", qp.Zl[k]);
+    copy_entry(s, "Zu", qp.Zu[k]);
+    copy_entry(s, "zl", qp.zl[k]);
+    copy_entry(s, "zu", qp.zu[k]);
+  }
+  copy_entry(last, "Q", qp.Q[dm.N]);
+  copy_entry(last, "q", qp.q[dm.N]);
+  copy_entry(last, "idxbx", qp.idxbx[dm.N]);
+  copy_entry(last, "lbx", qp.lbx[dm.N]);
+  copy_entry(last, "ubx", qp.ubx[dm.N]);
+  copy_entry(last, "C", qp.CN);
+  copy_entry(last, "lg", qp.lgN);
+  copy_entry(last, "ug", qp.ugN);
+  copy_entry(last, "idxs_g", qp.idxsN);
+  copy_entry(last, "Zl", qp.ZlN);
+  copy_entry(last, "Zu", qp.ZuN);
+  copy_entry(last, "zl", qp.zlN);
+  copy_entry(last, "zu", qp.zuN);
+}
+
+// The aircraft QP of shared/data/qp, and its horizon-N variants built by repeating stages.
+inline constexpr Dims aircraft_dims(int N) { return Dims{N, 22, 4, 4, 4, 8, 7, 7, 7}; }
+inline const char* aircraft_qp_path() { return OCPGEN_SHARED_DIR "/data/qp/aircraft_N20.txt"; }
+inline const char* aircraft_solution_path() {
+  return OCPGEN_SHARED_DIR "/data/qp/aircraft_N20_hpipm_sol.txt";
+}
+
+template <Dims dm>
+void fill_aircraft_qp(const OcpQpText& text, OcpQp<dm>& qp) {
+  const int n_file = static_cast<int>(text.stages.size()) - 1;
+  fill_ocp_qp(text, qp, [n_file](int k) { return k % n_file; });
+}
+
+}  // namespace ocpgen::qp::test
