@@ -17,13 +17,6 @@ set(OCPGEN_CLI_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/commands/generate.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/commands/load_or_report.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/commands/output_folder.cpp)
-set(OCPGEN_FRONTEND_COMPLETE TRUE)
-foreach(source ${OCPGEN_FRONTEND_SOURCES} ${OCPGEN_CLI_SOURCES})
-  if(NOT EXISTS ${source})
-    set(OCPGEN_FRONTEND_COMPLETE FALSE)
-  endif()
-endforeach()
-if(OCPGEN_FRONTEND_COMPLETE)
 add_library(ocpgen_frontend STATIC ${OCPGEN_FRONTEND_SOURCES})
 target_include_directories(ocpgen_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ocpgen_frontend PUBLIC ocpgen_symbolic fmt::fmt)
@@ -41,9 +34,20 @@ ocpgen_warnings(ocpgen)
 # libFuzzer target for the parser (clang only): cmake -DCMAKE_CXX_COMPILER=clang++ -DOCPGEN_FUZZ=ON
 option(OCPGEN_FUZZ "Build the libFuzzer target of the model parser (needs clang)" OFF)
 if(OCPGEN_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  add_executable(ocpgen_fuzz_parser ${CMAKE_CURRENT_SOURCE_DIR}/model/fuzz_parser.cpp)
-  target_compile_options(ocpgen_fuzz_parser PRIVATE -fsanitize=fuzzer,address)
-  target_link_options(ocpgen_fuzz_parser PRIVATE -fsanitize=fuzzer,address)
-  target_link_libraries(ocpgen_fuzz_parser PRIVATE ocpgen_frontend)
-endif()
+  # The front end is compiled into the fuzzer itself, so its coverage guides the search.
+  add_executable(ocpgen_fuzz_parser ${CMAKE_CURRENT_SOURCE_DIR}/model/fuzz_parser.cpp ${OCPGEN_FRONTEND_SOURCES})
+  target_include_directories(ocpgen_fuzz_parser PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(ocpgen_fuzz_parser PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(ocpgen_fuzz_parser PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(ocpgen_fuzz_parser PRIVATE ocpgen_symbolic fmt::fmt)
+  ocpgen_warnings(ocpgen_fuzz_parser)
+  if(OCPGEN_BUILD_TESTS)
+    # A short bounded run. New inputs go to the first folder (in the build tree); the models and
+    # the corpus of bad models seed it.
+    set(OCPGEN_FUZZ_CORPUS ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
+    file(MAKE_DIRECTORY ${OCPGEN_FUZZ_CORPUS})
+    add_test(NAME model_parser_fuzz
+             COMMAND ocpgen_fuzz_parser -max_total_time=30 -max_len=4096 -timeout=10
+                     ${OCPGEN_FUZZ_CORPUS} ${PROJECT_SOURCE_DIR}/models ${PROJECT_SOURCE_DIR}/tests/model/bad)
+  endif()
 endif()

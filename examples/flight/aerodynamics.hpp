@@ -7,12 +7,12 @@
 namespace flight {
 
 struct Aerodynamics {
-  Vec3 force;      // F = F_L + F_D + F_T, inertial frame, N
-  Vec3 torque;     // [roll, pitch, yaw] torque, body axes, N m
-  double CL;       // lift coefficient
-  double airspeed; // |V|, m/s
-  double alpha;    // -V3 / V1
-  double beta;     // V2 / sqrt(V1^2 + V3^2)
+  Vec3 force;       // F = F_L + F_D + F_T, inertial frame, N
+  Vec3 torque;      // [roll, pitch, yaw] torque, body axes, N m
+  double CL;        // lift coefficient
+  double airspeed;  // |V|, m/s
+  double alpha;     // -V3 / V1
+  double beta;      // V2 / sqrt(V1^2 + V3^2)
 };
 
 Aerodynamics aerodynamics(const State& x, const Vec3& wind);

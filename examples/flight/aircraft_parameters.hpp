@@ -34,11 +34,11 @@ inline constexpr double CD0 = 1e-2, CDa = 0.25, CDb = 0.1;
 inline constexpr double CRu = 0.1, CR1 = -4.0, CR3 = 1.0;
 inline constexpr double CPu = 0.1, CPT = 7.5, CPa = 1.0;
 inline constexpr double CYu = 0.1, CY1 = 0.1, CYT = 7.5;
-inline constexpr double Tmax = 10e3;       // N
-inline constexpr double u_max = 30.0;      // deg, surfaces 1..3
-inline constexpr double du_max = 10.0;     // deg/s, nominal surface rate bound
-inline constexpr double eps_fail = 0.5;    // deg/s, residual mobility of a failed surface
-inline constexpr double dt_fail = 5.0;     // s, time over which a failed surface's bound shrinks
+inline constexpr double Tmax = 10e3;     // N
+inline constexpr double u_max = 30.0;    // deg, surfaces 1..3
+inline constexpr double du_max = 10.0;   // deg/s, nominal surface rate bound
+inline constexpr double eps_fail = 0.5;  // deg/s, residual mobility of a failed surface
+inline constexpr double dt_fail = 5.0;   // s, time over which a failed surface's bound shrinks
 inline constexpr double eps_obstacle = 0.05;
 }  // namespace aircraft
 

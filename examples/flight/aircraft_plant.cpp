@@ -42,8 +42,8 @@ Vec3 applied_rates(const State& x, const Control& u, const Vec3& bound) {
   for (int i = 0; i < 3; ++i) {
     const double r = std::clamp(u[i], -bound[i], bound[i]);
     const double deflection = x[idx::u1 + i];
-    const bool pushing_out = (deflection >= aircraft::u_max && r > 0.0) ||
-                             (deflection <= -aircraft::u_max && r < 0.0);
+    const bool pushing_out =
+        (deflection >= aircraft::u_max && r > 0.0) || (deflection <= -aircraft::u_max && r < 0.0);
     rates[i] = pushing_out ? 0.0 : r;
   }
   return rates;

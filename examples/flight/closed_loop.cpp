@@ -1,7 +1,6 @@
 #include "closed_loop.hpp"
 
 #include <cmath>
-#include <stdexcept>
 
 #include "runtime_data.hpp"
 #include "schedules.hpp"

@@ -29,7 +29,7 @@ struct NodeData {
   Vec3 du_max{};
   std::array<double, 3 * max_obstacles> obstacle_center{};  // column-major 3 x NO
   std::array<double, max_obstacles> obstacle_radius{};
-  std::array<double, max_obstacles> obstacle_active{};     // 1 = active, 0 = ignored
+  std::array<double, max_obstacles> obstacle_active{};  // 1 = active, 0 = ignored
   Vec3 wind{};
 };
 
@@ -42,7 +42,7 @@ struct ControlResult {
   int qp_iterations = 0;
   std::int64_t preparation_ns = 0;
   std::int64_t feedback_ns = 0;
-  std::array<double, 7> envelope_slack{};         // node 0's soft envelope rows
+  std::array<double, 7> envelope_slack{};  // node 0's soft envelope rows
   std::array<double, max_obstacles> obstacle_slack{};
 };
 

@@ -10,7 +10,8 @@ namespace flight {
 
 enum class Quantity : int { CL = 0, airspeed = 1, e3F = 2, TR = 3 };
 inline constexpr int n_quantities = 4;
-inline constexpr std::array<const char*, n_quantities> quantity_names{"CL", "airspeed", "e3F", "TR"};
+inline constexpr std::array<const char*, n_quantities> quantity_names{"CL", "airspeed", "e3F",
+                                                                      "TR"};
 
 using EnvelopeValues = std::array<double, n_quantities>;  // indexed by Quantity
 

@@ -1,7 +1,8 @@
 #pragma once
 // JSON spelling of numbers and strings for the reports (NaN and Inf have no JSON form: null).
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -19,10 +20,18 @@ inline std::string json_string(const std::string& s) {
   std::string out = "\"";
   for (const char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20)
           out += fmt::format("\\u{:04x}", static_cast<int>(c));

@@ -1,14 +1,14 @@
 // flight_sim: flies the closed-loop scenarios of shared/spec/scenarios.md and writes, per run,
 // <out>/<scenario>/time_series.csv and run.json, then <out>/summary.md and summary.json.
 // Figures: scripts/plot_scenario.py <out>/<scenario>.
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fmt/format.h>
-#include <memory>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "closed_loop.hpp"
@@ -21,13 +21,7 @@ namespace {
 
 const std::vector<std::string> paper_scenarios{"uturn", "flip", "aileron-failure", "obstacles"};
 
-std::unique_ptr<flight::Controller> make_controller(const std::string& name,
-                                                    const flight::Scenario& scenario) {
-  if (name == "hold-trim")
-    return std::make_unique<flight::HoldTrimController>(
-        flight::wings_level_trim(scenario.airspeed).control);
-  throw CLI::ValidationError("--controller", "unknown controller '" + name + "'");
-}
+const std::vector<std::string> controllers{"hold-trim"};
 
 }  // namespace
 
@@ -43,9 +37,11 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario,
                  "uturn, flip, aileron-failure, obstacles, all, or the name of any "
                  "<scenarios-dir>/<name>.scn");
-  app.add_option("--scenarios-dir", scenarios_dir, "folder of the .scn files")->check(CLI::ExistingDirectory);
+  app.add_option("--scenarios-dir", scenarios_dir, "folder of the .scn files")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--out", out_dir, "output folder (created)");
-  app.add_option("--controller", controller_name, "hold-trim (holds the initial trim controls)");
+  app.add_option("--controller", controller_name, "hold-trim (holds the initial trim controls)")
+      ->check(CLI::IsMember(controllers));
   app.add_option("--duration", duration, "fly this many seconds instead of the scenario's")
       ->check(CLI::PositiveNumber);
   app.add_option("--substeps", substeps, "plant samples per 0.5 s sampling period")
@@ -65,7 +61,7 @@ int main(int argc, char** argv) {
     std::vector<flight::ScenarioSummary> summaries;
     for (std::size_t n = 0; n < names.size(); ++n) {
       const flight::Scenario sc = flight::load_scenario(scenarios_dir / (names[n] + ".scn"));
-      auto controller = make_controller(controller_name, sc);
+      flight::HoldTrimController controller(flight::wings_level_trim(sc.airspeed).control);
       flight::SimulationOptions options;
       options.plant.rel_tol = options.plant.abs_tol = rel_tol;
       options.substeps = substeps;
@@ -83,7 +79,7 @@ int main(int argc, char** argv) {
                        sc.name.c_str(), t, total);
         }
       };
-      const flight::RunRecord run = flight::simulate(sc, *controller, options);
+      const flight::RunRecord run = flight::simulate(sc, controller, options);
       if (terminal) std::fprintf(stderr, "\n");
       const std::filesystem::path run_dir = out_dir / sc.name;
       std::filesystem::create_directories(run_dir);
@@ -91,8 +87,8 @@ int main(int argc, char** argv) {
       flight::write_run_json(run_dir / "run.json", sc, run);
       summaries.push_back(flight::summarize(sc, run));
       const flight::ScenarioSummary& s = summaries.back();
-      fmt::print("{}: {}{} ({} of {} checks passed); {}\n", sc.name,
-                 s.passed ? "pass" : "FAIL", s.diverged ? ", diverged" : "",
+      fmt::print("{}: {}{} ({} of {} checks passed); {}\n", sc.name, s.passed ? "pass" : "FAIL",
+                 s.diverged ? ", diverged" : "",
                  std::count_if(s.checks.begin(), s.checks.end(),
                                [](const flight::CheckResult& c) { return c.passed; }),
                  s.checks.size(), (run_dir / "time_series.csv").string());

@@ -29,8 +29,8 @@ Path::Path(Vec3 start, Vec3 direction) : end_(start) {
 }
 
 void Path::add_line(double length, double speed) {
-  Segment s{Segment::Kind::line, end_time_, length / speed, speed, end_, direction_,
-            {0, 0, 0},           {0, 0, 0}, 0.0};
+  Segment s{Segment::Kind::line, end_time_, length / speed, speed, end_,
+            direction_,          {0, 0, 0}, {0, 0, 0},      0.0};
   segments_.push_back(s);
   end_ = s.at(end_time_ + s.duration).position;
   end_time_ += s.duration;
@@ -41,7 +41,8 @@ void Path::add_arc(Turn turn, double radius, double sweep_rad, double speed) {
   Eigen::Vector3d n;  // unit normal from the start point towards the centre
   if (turn == Turn::left || turn == Turn::right) {
     n = up.cross(d);
-    if (n.norm() < 1e-9) throw std::invalid_argument("a left/right turn needs a non-vertical heading");
+    if (n.norm() < 1e-9)
+      throw std::invalid_argument("a left/right turn needs a non-vertical heading");
     n.normalize();
     if (turn == Turn::right) n = -n;
   } else {
@@ -50,8 +51,15 @@ void Path::add_arc(Turn turn, double radius, double sweep_rad, double speed) {
     n.normalize();
     if (turn == Turn::down) n = -n;
   }
-  Segment s{Segment::Kind::arc, end_time_, sweep_rad * radius / speed, speed,   end_, direction_,
-            arr(vec(end_) + radius * n), arr(-n), radius};
+  Segment s{Segment::Kind::arc,
+            end_time_,
+            sweep_rad * radius / speed,
+            speed,
+            end_,
+            direction_,
+            arr(vec(end_) + radius * n),
+            arr(-n),
+            radius};
   segments_.push_back(s);
   const PathPoint end = s.at(end_time_ + s.duration);
   end_ = end.position;

@@ -24,10 +24,10 @@ struct Segment {
   double duration;  // s
   double speed;     // m/s
   Vec3 start;
-  Vec3 direction;   // unit tangent at the start
-  Vec3 centre;      // arc only
-  Vec3 outward;     // arc only: unit vector from the centre to the start point
-  double radius;    // arc only
+  Vec3 direction;  // unit tangent at the start
+  Vec3 centre;     // arc only
+  Vec3 outward;    // arc only: unit vector from the centre to the start point
+  double radius;   // arc only
 
   PathPoint at(double t) const;  // also beyond [t0, t0 + duration]: the segment continues
 };

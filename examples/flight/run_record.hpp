@@ -19,7 +19,7 @@ struct StepRecord {
 
 struct PlantSample {
   double t;
-  int step;                // index into RunRecord::steps of the control being held
+  int step;  // index into RunRecord::steps of the control being held
   State x;
   State x_ref;             // the reference the controller sees for this time (node 0 view)
   double position_weight;  // factor on the position weights at this time

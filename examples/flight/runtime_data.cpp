@@ -45,8 +45,8 @@ NodeData RuntimeData::node(double now, double node_time) const {
   d.Q = nominal_Q();
   if (level_flight(now)) {
     // Free heading: x, y, x', y', (e1)x, (e1)y, (e2)x, (e2)y carry no weight.
-    for (int i : {idx::p, idx::p + 1, idx::v, idx::v + 1, idx::e1, idx::e1 + 1, idx::e2,
-                  idx::e2 + 1})
+    for (int i :
+         {idx::p, idx::p + 1, idx::v, idx::v + 1, idx::e1, idx::e1 + 1, idx::e2, idx::e2 + 1})
       d.Q[i] = 0.0;
   }
   const double w = position_weight(now, node_time);
@@ -63,7 +63,7 @@ NodeData RuntimeData::node(double now, double node_time) const {
   }
   for (std::size_t j = scenario_.obstacles.size(); j < max_obstacles; ++j) {
     // The model file's defaults for an unused slot: far away, radius 1, inactive.
-    for (int i = 0; i < 3; ++i) d.obstacle_center[3 * j + i] = 1e6;
+    for (int i = 0; i < 3; ++i) d.obstacle_center[3 * j + i] = 1e5;
     d.obstacle_radius[j] = 1.0;
   }
   d.wind = scenario_.wind;

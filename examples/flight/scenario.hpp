@@ -38,16 +38,16 @@ struct PositionWeightsOff {
 // A completion check of shared/spec/scenarios.md, asserted on the finished run.
 struct Check {
   enum class Kind {
-    final_distance,         // arg: metres from the final segment at the end
-    final_heading,          // arg: minimum cosine between v and the final segment's direction
-    inverted,               // arg: minimum airspeed while passing inverted (e3_z < 0 somewhere)
-    upright_at_end,         // arg: maximum |e3 - 1z| at the end
-    wings_level_within,     // args: seconds after the failure, tolerance on |e3 - 1z|
-    altitude_loss_below,    // arg: metres
-    rate_within_bound,      // the failed surface's commanded rate never exceeds its bound
-    obstacle_ratio,         // args: obstacle number (1-based), minimum of |p - pO| / RO
-    envelope_within,        // arg: maximum of every quantity over its physical limit
-    solver_success,         // no non-zero solver status
+    final_distance,       // arg: metres from the final segment at the end
+    final_heading,        // arg: minimum cosine between v and the final segment's direction
+    inverted,             // arg: minimum airspeed while passing inverted (e3_z < 0 somewhere)
+    upright_at_end,       // arg: maximum |e3 - 1z| at the end
+    wings_level_within,   // args: seconds after the failure, tolerance on |e3 - 1z|
+    altitude_loss_below,  // arg: metres
+    rate_within_bound,    // the failed surface's commanded rate never exceeds its bound
+    obstacle_ratio,       // args: obstacle number (1-based), minimum of |p - pO| / RO
+    envelope_within,      // arg: maximum of every quantity over its physical limit
+    solver_success,       // no non-zero solver status
   };
   Kind kind;
   std::vector<double> args;

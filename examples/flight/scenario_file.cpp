@@ -75,8 +75,8 @@ class Parser {
     if (n < min || n > max) {
       const std::string expected =
           min == max ? std::to_string(min) : std::to_string(min) + " to " + std::to_string(max);
-      fail(l.number, "'" + l.words[0] + "' takes " + expected + " argument(s), got " +
-                         std::to_string(n));
+      fail(l.number,
+           "'" + l.words[0] + "' takes " + expected + " argument(s), got " + std::to_string(n));
     }
   }
 
@@ -134,8 +134,8 @@ class Parser {
         const auto t = turns.find(l.words[1]);
         if (t == turns.end())
           fail(l.number, "arc direction must be left, right, up or down, got '" + l.words[1] + "'");
-        segments.push_back({l.number, true, t->second, positive(l, 2), std::nullopt,
-                            speed.value_or(0.0)});
+        segments.push_back(
+            {l.number, true, t->second, positive(l, 2), std::nullopt, speed.value_or(0.0)});
         if (l.words.size() == 4) segments.back().amount = positive(l, 3);
       } else if (key == "failure") {
         once(l), arity(l, 2, 2);
@@ -143,8 +143,8 @@ class Parser {
             {"aileron", 0}, {"elevator", 1}, {"rudder", 2}};
         const auto f = surfaces.find(l.words[1]);
         if (f == surfaces.end())
-          fail(l.number, "failed surface must be aileron, elevator or rudder, got '" +
-                             l.words[1] + "'");
+          fail(l.number,
+               "failed surface must be aileron, elevator or rudder, got '" + l.words[1] + "'");
         s.failure = Failure{f->second, number_nonnegative(l, 2)};
       } else if (key == "level-flight") {
         once(l), arity(l, 2, 2);
@@ -152,8 +152,8 @@ class Parser {
       } else if (key == "obstacle") {
         arity(l, 5, 5);
         if (static_cast<int>(s.obstacles.size()) == max_obstacles)
-          fail(l.number, "at most " + std::to_string(max_obstacles) +
-                             " obstacles (the solver's NO)");
+          fail(l.number,
+               "at most " + std::to_string(max_obstacles) + " obstacles (the solver's NO)");
         s.obstacles.push_back(
             {{number(l, 2), number(l, 3), number(l, 4)}, positive(l, 5), number_nonnegative(l, 1)});
       } else if (key == "position-weights-off") {

@@ -28,7 +28,8 @@ CheckResult evaluate(const Check& c, const Scenario& scenario, const RunRecord& 
   switch (c.kind) {
     case Check::Kind::final_distance: {
       const double d = distance_to_segment_carrier(scenario.path.segments().back(), position(end));
-      return {c.text, d, c.args[0], d <= c.args[0], "distance from the final segment at the end, m"};
+      return {c.text, d, c.args[0], d <= c.args[0],
+              "distance from the final segment at the end, m"};
     }
     case Check::Kind::final_heading: {
       const Vec3 ref = scenario.path.at(t_end).velocity;
@@ -66,7 +67,8 @@ CheckResult evaluate(const Check& c, const Scenario& scenario, const RunRecord& 
       const int i = scenario.failure->surface;
       double worst = 0.0;
       for (const StepRecord& step : run.steps)
-        worst = std::max(worst, std::abs(step.result.u[i]) / rate_bound(scenario.failure, step.t)[i]);
+        worst =
+            std::max(worst, std::abs(step.result.u[i]) / rate_bound(scenario.failure, step.t)[i]);
       return {c.text, worst, 1.0, worst <= 1.0 + 1e-9,
               "max |commanded rate| / bound of the failed surface"};
     }
@@ -137,7 +139,8 @@ ScenarioSummary summarize(const Scenario& scenario, const RunRecord& run) {
     double ratio = std::numeric_limits<double>::infinity();
     for (const PlantSample& p : run.samples)
       ratio = std::min(ratio, std::hypot(p.x[idx::p] - o.centre[0], p.x[idx::p + 1] - o.centre[1],
-                                         p.x[idx::p + 2] - o.centre[2]) / o.radius);
+                                         p.x[idx::p + 2] - o.centre[2]) /
+                                  o.radius);
     s.obstacle_min_ratio.push_back(ratio);
   }
 

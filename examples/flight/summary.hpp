@@ -10,9 +10,9 @@
 namespace flight {
 
 struct CheckResult {
-  std::string check;   // as written in the scenario file
-  double value;        // the measured figure
-  double limit;        // what it is compared with
+  std::string check;  // as written in the scenario file
+  double value;       // the measured figure
+  double limit;       // what it is compared with
   bool passed;
   std::string detail;  // what the value is, in words
 };
@@ -28,10 +28,10 @@ struct ScenarioSummary {
   double time_flown = 0.0;  // s
   bool diverged = false;
   std::array<EnvelopeRatio, n_quantities> envelope{};  // max over the run, per Quantity
-  std::optional<double> rms_position_error;             // over samples with full position weights
-  std::vector<double> obstacle_min_ratio;               // min |p - pO_k| / RO_k, per obstacle
-  std::optional<double> altitude_lost;                  // after the failure, m
-  std::optional<double> time_to_wings_level;            // |e3 - 1z| < 0.1 after the failure, s
+  std::optional<double> rms_position_error;            // over samples with full position weights
+  std::vector<double> obstacle_min_ratio;              // min |p - pO_k| / RO_k, per obstacle
+  std::optional<double> altitude_lost;                 // after the failure, m
+  std::optional<double> time_to_wings_level;           // |e3 - 1z| < 0.1 after the failure, s
   MedianMax preparation_ms, feedback_ms, qp_iterations;
   int nonzero_status = 0;
   std::vector<CheckResult> checks;

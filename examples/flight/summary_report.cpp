@@ -27,17 +27,20 @@ std::string median_max_text(const MedianMax& m, int digits) {
 
 std::string summary_markdown(const std::vector<ScenarioSummary>& runs) {
   std::string md = "# Closed-loop scenarios: summary\n\n";
-  md += "Envelope columns: max over the run of the quantity over its physical limit / over its "
-        "backed-off limit (above 1 = exceeded). Times per step: median / max.\n\n";
-  md += "| scenario | controller | flown (s) | CL | e3'F | TR | \\|V\\| | RMS pos. err. (m) | "
-        "min \\|p-pO\\|/RO | alt. lost (m) | to wings level (s) | preparation (ms) | "
-        "feedback (ms) | QP iterations | non-zero statuses | checks |\n";
+  md +=
+      "Envelope columns: max over the run of the quantity over its physical limit / over its "
+      "backed-off limit (above 1 = exceeded). Times per step: median / max.\n\n";
+  md +=
+      "| scenario | controller | flown (s) | CL | e3'F | TR | \\|V\\| | RMS pos. err. (m) | "
+      "min \\|p-pO\\|/RO | alt. lost (m) | to wings level (s) | preparation (ms) | "
+      "feedback (ms) | QP iterations | non-zero statuses | checks |\n";
   md += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ScenarioSummary& s : runs) {
     std::vector<std::string> obstacles;
     for (double r : s.obstacle_min_ratio) obstacles.push_back(fmt::format("{:.3f}", r));
     md += fmt::format(
-        "| `{}` | {} | {:.1f}{} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+        "| `{}` | {} | {:.1f}{} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} "
+        "|\n",
         s.name, s.controller, s.time_flown, s.diverged ? " (diverged)" : "",
         ratios(s.envelope[static_cast<int>(Quantity::CL)]),
         ratios(s.envelope[static_cast<int>(Quantity::e3F)]),
@@ -48,13 +51,13 @@ std::string summary_markdown(const std::vector<ScenarioSummary>& runs) {
         median_max_text(s.preparation_ms, 3), median_max_text(s.feedback_ms, 3),
         median_max_text(s.qp_iterations, 0), s.nonzero_status, s.passed ? "pass" : "**FAIL**");
   }
-  md += "\n## Completion checks\n\n| scenario | check | value | limit | result | meaning |\n"
-        "|---|---|---|---|---|---|\n";
+  md +=
+      "\n## Completion checks\n\n| scenario | check | value | limit | result | meaning |\n"
+      "|---|---|---|---|---|---|\n";
   for (const ScenarioSummary& s : runs)
     for (const CheckResult& c : s.checks)
-      md += fmt::format("| `{}` | `{}` | {} | {} | {} | {} |\n", s.name, c.check,
-                        fixed(c.value, 3), fixed(c.limit, 3), c.passed ? "pass" : "**FAIL**",
-                        c.detail);
+      md += fmt::format("| `{}` | `{}` | {} | {} | {} | {} |\n", s.name, c.check, fixed(c.value, 3),
+                        fixed(c.limit, 3), c.passed ? "pass" : "**FAIL**", c.detail);
   return md;
 }
 
@@ -68,9 +71,10 @@ std::string summary_json(const std::vector<ScenarioSummary>& runs) {
                       s.diverged ? "true" : "false");
     js += "    \"envelope\": {";
     for (int q = 0; q < n_quantities; ++q)
-      js += fmt::format("{}{}: {{\"max_over_physical_limit\": {}, \"max_over_backed_off_limit\": {}}}",
-                        q ? ", " : "", json_string(quantity_names[q]),
-                        json_number(s.envelope[q].physical), json_number(s.envelope[q].backed_off));
+      js += fmt::format(
+          "{}{}: {{\"max_over_physical_limit\": {}, \"max_over_backed_off_limit\": {}}}",
+          q ? ", " : "", json_string(quantity_names[q]), json_number(s.envelope[q].physical),
+          json_number(s.envelope[q].backed_off));
     js += "},\n";
     js += fmt::format("    \"rms_position_error_m\": {},\n", json_number(s.rms_position_error));
     std::vector<std::string> obstacles;
@@ -91,10 +95,11 @@ std::string summary_json(const std::vector<ScenarioSummary>& runs) {
     js += "    \"checks\": [";
     for (std::size_t i = 0; i < s.checks.size(); ++i) {
       const CheckResult& c = s.checks[i];
-      js += fmt::format("{}\n      {{\"check\": {}, \"value\": {}, \"limit\": {}, \"passed\": {}, "
-                        "\"meaning\": {}}}",
-                        i ? "," : "", json_string(c.check), json_number(c.value),
-                        json_number(c.limit), c.passed ? "true" : "false", json_string(c.detail));
+      js += fmt::format(
+          "{}\n      {{\"check\": {}, \"value\": {}, \"limit\": {}, \"passed\": {}, "
+          "\"meaning\": {}}}",
+          i ? "," : "", json_string(c.check), json_number(c.value), json_number(c.limit),
+          c.passed ? "true" : "false", json_string(c.detail));
     }
     js += s.checks.empty() ? "],\n" : "\n    ],\n";
     js += fmt::format("    \"passed\": {}\n  }}{}\n", s.passed ? "true" : "false",

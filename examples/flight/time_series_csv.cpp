@@ -14,9 +14,8 @@ namespace flight {
 namespace {
 
 const std::array<std::string, nx> state_names{
-    "p_x",  "p_y",  "p_z",  "v_x",  "v_y",  "v_z",     "e1_x",    "e1_y",    "e1_z",
-    "e2_x", "e2_y", "e2_z", "e3_x", "e3_y", "e3_z",    "omega_1", "omega_2", "omega_3",
-    "u1",   "u2",   "u3",   "u4"};
+    "p_x",  "p_y",  "p_z",  "v_x",  "v_y",     "v_z",     "e1_x",    "e1_y", "e1_z", "e2_x", "e2_y",
+    "e2_z", "e3_x", "e3_y", "e3_z", "omega_1", "omega_2", "omega_3", "u1",   "u2",   "u3",   "u4"};
 
 // Limit columns that exist for a quantity (|V| has no lower limit).
 std::vector<std::pair<std::string, double>> limit_columns(Quantity q) {
@@ -43,12 +42,13 @@ void write_time_series_csv(const std::filesystem::path& file, const RunRecord& r
   for (const std::string& s : state_names) header.push_back("ref_" + s);
   header.push_back("position_weight");
   header.push_back("level_flight");
-  for (const char* c : {"du_max_1", "du_max_2", "du_max_3", "du1_applied", "du2_applied",
-                        "du3_applied"})
+  for (const char* c :
+       {"du_max_1", "du_max_2", "du_max_3", "du1_applied", "du2_applied", "du3_applied"})
     header.push_back(c);
   for (int q = 0; q < n_quantities; ++q) {
     header.push_back(quantity_names[q]);
-    for (const auto& [name, value] : limit_columns(static_cast<Quantity>(q))) header.push_back(name);
+    for (const auto& [name, value] : limit_columns(static_cast<Quantity>(q)))
+      header.push_back(name);
   }
   for (int i = 1; i <= 7; ++i) header.push_back("slack_envelope_" + std::to_string(i));
   for (int i = 1; i <= max_obstacles; ++i) header.push_back("slack_obstacle_" + std::to_string(i));
@@ -59,8 +59,7 @@ void write_time_series_csv(const std::filesystem::path& file, const RunRecord& r
   out.print("{}\n", fmt::join(header, ","));
   for (const PlantSample& p : run.samples) {
     const StepRecord& step = run.steps[std::max(p.step, 0)];
-    std::vector<std::string> row{number(p.t), std::to_string(p.step),
-                                 p.t == step.t ? "1" : "0"};
+    std::vector<std::string> row{number(p.t), std::to_string(p.step), p.t == step.t ? "1" : "0"};
     for (double v : p.x) row.push_back(number(v));
     for (double v : step.result.u) row.push_back(number(v));
     for (double v : p.x_ref) row.push_back(number(v));
@@ -104,10 +103,10 @@ void write_run_json(const std::filesystem::path& file, const Scenario& scenario,
   }
   std::vector<std::string> obstacles;
   for (const Obstacle& o : scenario.obstacles)
-    obstacles.push_back(fmt::format(
-        "{{\"centre\": [{}, {}, {}], \"radius\": {}, \"reveal_time_s\": {}}}",
-        json_number(o.centre[0]), json_number(o.centre[1]), json_number(o.centre[2]),
-        json_number(o.radius), json_number(o.reveal_time)));
+    obstacles.push_back(
+        fmt::format("{{\"centre\": [{}, {}, {}], \"radius\": {}, \"reveal_time_s\": {}}}",
+                    json_number(o.centre[0]), json_number(o.centre[1]), json_number(o.centre[2]),
+                    json_number(o.radius), json_number(o.reveal_time)));
   out.print("  \"obstacles\": [{}],\n", fmt::join(obstacles, ", "));
   out.print("  \"diverged\": {}\n}}\n", run.diverged ? "true" : "false");
 }

@@ -32,6 +32,8 @@ Sparsity jacobian_sparsity(const std::vector<Expr>& outputs, const std::vector<E
 // reverse mode for the gradient, then the Jacobian of the gradient (forward over reverse).
 SparseMatrix hessian(const std::vector<Expr>& outputs, const std::vector<Expr>& weights,
                      const std::vector<Expr>& inputs);
+// The union over outputs of each output's Hessian pattern: whatever weights, the Hessian of the
+// weighted sum has no nonzero outside it (the Ipopt reference's fixed structure).
 Sparsity hessian_sparsity(const std::vector<Expr>& outputs, const std::vector<Expr>& inputs);
 
 // J * S for a sparse J (m x n) and S (n x k), dense or sparse: sums only over the structural

@@ -95,13 +95,17 @@ SparseMatrix hessian(const std::vector<Expr>& outputs, const std::vector<Expr>& 
 }
 
 Sparsity hessian_sparsity(const std::vector<Expr>& outputs, const std::vector<Expr>& inputs) {
-  std::vector<Expr> weights;
-  Graph* g = nullptr;
-  for (const Expr& e : outputs)
-    if (!e.is_literal()) g = e.graph();
-  // Symbolic weights, so no output's curvature cancels against another's.
-  for (std::size_t i = 0; i < outputs.size(); ++i) weights.push_back(g ? g->variable("hessian_weight") : Expr(0.0));
-  return jacobian_forward(reverse(outputs, inputs, weights), inputs).pattern;
+  // The union of every output's own Hessian pattern, so no output's curvature can cancel against
+  // another's (as it could in one weighted sum).
+  const int n = static_cast<int>(inputs.size());
+  expr::Matrix any(n, n);
+  for (const Expr& f : outputs) {
+    const SparseMatrix H = jacobian_forward(gradient(f, inputs), inputs);
+    for (int j = 0; j < n; ++j)
+      for (int k = H.pattern.col_start[static_cast<std::size_t>(j)]; k < H.pattern.col_start[static_cast<std::size_t>(j) + 1]; ++k)
+        any(H.pattern.row[static_cast<std::size_t>(k)], j) = Expr(1.0);
+  }
+  return SparseMatrix::from_dense(any).pattern;
 }
 
 expr::Matrix multiply(const SparseMatrix& J, const expr::Matrix& S) {

@@ -17,7 +17,6 @@
 //   graph of the first graph expression it is combined with. A default-constructed Expr is 0.
 #include <cstdint>
 #include <string>
-#include <string_view>
 #include <unordered_map>
 #include <vector>
 

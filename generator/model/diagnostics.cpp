@@ -63,6 +63,10 @@ std::string Diagnostics::render(const SourceFiles& files) const {
   std::string out;
   for (const Diagnostic& d : list_) {
     const char* kind = d.severity == Severity::error ? "error" : "note";
+    if (d.where.line < 1) {  // about the file as a whole (it cannot be read)
+      out += fmt::format("{}: {}: {}\n", d.where.file, kind, d.message);
+      continue;
+    }
     out += fmt::format("{}:{}:{}: {}: {}\n", d.where.file, d.where.line, d.where.column, kind, d.message);
     std::string line = printable(files.line(d.where.file, d.where.line));
     if (line.empty()) continue;
@@ -76,20 +80,19 @@ std::string Diagnostics::render(const SourceFiles& files) const {
 }
 
 std::string closest_name(const std::string& name, const std::vector<std::string>& candidates) {
-  // Levenshtein distance; suggest only within a third of the name's length (at least 1, at most 3).
+  // Edit distance with adjacent transpositions ("alpah" is one edit from "alpha"); suggest only
+  // within a third of the name's length (at least 1, at most 3).
   auto distance = [](const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
     for (std::size_t i = 1; i <= a.size(); ++i) {
-      std::size_t diagonal = row[0];
-      row[0] = i;
       for (std::size_t j = 1; j <= b.size(); ++j) {
-        std::size_t above = row[j];
-        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-        diagonal = above;
+        d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
       }
     }
-    return row[b.size()];
+    return d[a.size()][b.size()];
   };
   std::size_t limit = std::clamp<std::size_t>(name.size() / 3, 1, 3);
   std::string best;

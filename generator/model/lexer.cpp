@@ -40,6 +40,9 @@ class Lexer {
     SourceLocation start = here();
     if (c == '\n') {
       ++pos_;
+      // An unclosed bracket would swallow the rest of the file: a line that starts with a
+      // statement keyword ends the statement anyway, so the parser reports it there and goes on.
+      if (depth_ > 0 && next_line_starts_statement()) depth_ = 0;
       if (depth_ == 0 && !tokens_.empty() && tokens_.back().kind != TokenKind::newline)
         push(TokenKind::newline, start);
       ++line_;
@@ -67,6 +70,19 @@ class Lexer {
     } else {
       punctuation(start);
     }
+  }
+
+  bool next_line_starts_statement() const {
+    static constexpr const char* starts[] = {"include", "const", "param", "state", "control", "let", "der", "cost",
+                                             "terminal", "soft", "constraint", "bound", "for", "discretization"};
+    std::size_t begin = pos_;
+    while (begin < text_.size() && (text_[begin] == ' ' || text_[begin] == '\t')) ++begin;
+    std::size_t end = begin;
+    while (end < text_.size() && is_identifier_char(text_[end])) ++end;
+    std::string_view word(text_.data() + begin, end - begin);
+    for (const char* s : starts)
+      if (word == s) return true;
+    return false;
   }
 
   static std::string trim(const std::string& s) {

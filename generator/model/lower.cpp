@@ -53,7 +53,7 @@ Value Lowering::eval(const Node& n, int order) {
       std::vector<Argument> args;
       for (const Node& a : n.args) args.push_back({eval(a, order), a.where});
       if (n.kind == Node::Kind::call) return ops_.call(n.text, args, n.where);
-      return n.kind == Node::Kind::columns ? ops_.columns(args, n.where) : ops_.stack(args, n.where);
+      return n.kind == Node::Kind::columns ? ops_.columns(args) : ops_.stack(args);
     }
     case Node::Kind::relation:
       if (n.args.size() != 2) {

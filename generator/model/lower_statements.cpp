@@ -33,7 +33,7 @@ ocp::Problem make_problem(std::string name) {
 
 Lowering::Lowering(const Program& program, Diagnostics& diagnostics, std::string name, SourceLocation model_start)
     : program_(program), diagnostics_(diagnostics), model_start_(std::move(model_start)),
-      problem_(make_problem(std::move(name))), ops_(*problem_.graph, diagnostics) {}
+      problem_(make_problem(std::move(name))), ops_(diagnostics) {}
 
 std::optional<ocp::Problem> Lowering::run() {
   const std::vector<Statement>& statements = program_.statements;
@@ -238,14 +238,15 @@ void Lowering::lower_der(const Statement& s, int order) {
   }
   Declaration& d = found->second;
   Value rhs = eval(*s.value, order);
-  if (d.symbol < 0 || !rhs.ok) return;
+  if (d.symbol < 0) return;
   auto symbol = static_cast<std::size_t>(d.symbol);
   if (der_of_[symbol] != nullptr) {
     diagnostics_.error(s.name_where, fmt::format("second ODE for state '{}'", s.name));
     diagnostics_.note(der_of_[symbol]->name_where, "the first one is here");
     return;
   }
-  der_of_[symbol] = &s;
+  der_of_[symbol] = &s;  // even if its right-hand side failed: "no ODE" would only repeat that error
+  if (!rhs.ok) return;
   if (rhs.m.rows() != d.value.m.rows() || rhs.m.cols() != d.value.m.cols()) {
     diagnostics_.error(s.value->where, fmt::format("dimension mismatch in 'der {}': the state is {}, the right-hand "
                                                    "side is {}", s.name, d.value.shape(), rhs.shape()));

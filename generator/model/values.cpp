@@ -142,7 +142,7 @@ Value Operations::compare(const std::string& op, const Value& a, const Value& b,
   return {zip(wa, wb, f), true};
 }
 
-Value Operations::columns(const std::vector<Argument>& items, const SourceLocation& where) {
+Value Operations::columns(const std::vector<Argument>& items) {
   for (const Argument& item : items)
     if (!item.value.ok) return Value::poison();
   if (items.front().value.is_scalar()) {
@@ -167,11 +167,10 @@ Value Operations::columns(const std::vector<Argument>& items, const SourceLocati
     }
     cols.push_back(item.value.m);
   }
-  (void)where;
   return {Matrix::from_columns(cols), true};
 }
 
-Value Operations::stack(const std::vector<Argument>& items, const SourceLocation& where) {
+Value Operations::stack(const std::vector<Argument>& items) {
   std::vector<Matrix> blocks;
   for (const Argument& item : items) {
     if (!item.value.ok) return Value::poison();
@@ -182,7 +181,6 @@ Value Operations::stack(const std::vector<Argument>& items, const SourceLocation
     }
     blocks.push_back(item.value.m);
   }
-  (void)where;
   return {expr::vertcat(blocks), true};
 }
 

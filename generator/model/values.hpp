@@ -30,7 +30,7 @@ struct Argument {
 
 class Operations {
  public:
-  Operations(expr::Graph& graph, Diagnostics& diagnostics) : graph_(graph), diagnostics_(diagnostics) {}
+  explicit Operations(Diagnostics& diagnostics) : diagnostics_(diagnostics) {}
 
   // op is one of + - * / .* ./ ^
   Value binary(const std::string& op, const Value& a, const Value& b, const SourceLocation& where);
@@ -40,9 +40,9 @@ class Operations {
   // A built-in function (the list is in docs/language.md); unknown names are reported with a hint.
   Value call(const std::string& name, const std::vector<Argument>& args, const SourceLocation& where);
   // [a, b, c]: scalars make a column vector, column vectors of one length make a matrix's columns.
-  Value columns(const std::vector<Argument>& items, const SourceLocation& where);
+  Value columns(const std::vector<Argument>& items);
   // [a; b; c]: blocks with the same number of columns, stacked.
-  Value stack(const std::vector<Argument>& items, const SourceLocation& where);
+  Value stack(const std::vector<Argument>& items);
 
   static const std::vector<std::string>& function_names();
 
@@ -53,7 +53,6 @@ class Operations {
   bool expect_count(const std::string& name, const std::vector<Argument>& args, std::size_t count,
                     const SourceLocation& where);
 
-  expr::Graph& graph_;
   Diagnostics& diagnostics_;
 };
 

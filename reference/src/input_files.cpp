@@ -1,9 +1,8 @@
-#include <ocpgen_reference/input_files.hpp>
-
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <ocpgen_reference/input_files.hpp>
 #include <sstream>
 
 namespace ocpgen::reference {
@@ -67,7 +66,8 @@ std::vector<ParameterOverride> parse_parameter_overrides(const std::string& text
     const std::vector<std::string> t = tokens(without_comment(line));
     if (t.empty()) continue;
     if (t.size() < 3)
-      throw std::invalid_argument("parameter line " + std::to_string(line_number) + ": need node index value...");
+      throw std::invalid_argument("parameter line " + std::to_string(line_number) +
+                                  ": need node index value...");
     ParameterOverride o;
     o.node = t[0] == "*" || t[0] == "all" ? -1 : static_cast<int>(to_number(t[0]));
     o.index = static_cast<int>(to_number(t[1]));
@@ -95,8 +95,8 @@ Table parse_table(const std::string& text) {
       continue;
     }
     if (row_cells.size() != table.header.size())
-      throw std::invalid_argument("a CSV row has " + std::to_string(row_cells.size()) + " cells, the header " +
-                                  std::to_string(table.header.size()));
+      throw std::invalid_argument("a CSV row has " + std::to_string(row_cells.size()) +
+                                  " cells, the header " + std::to_string(table.header.size()));
     std::vector<double> row;
     for (const std::string& cell : row_cells) row.push_back(cell.empty() ? std::nan("") : to_number(cell));
     table.rows.push_back(std::move(row));

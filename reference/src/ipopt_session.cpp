@@ -1,10 +1,9 @@
-#include <ocpgen_reference/ipopt_session.hpp>
-
+#include <algorithm>
 #include <coin/IpJournalist.hpp>
 #include <coin/IpSolveStatistics.hpp>
-
 #include <cstdarg>
 #include <cstdio>
+#include <ocpgen_reference/ipopt_session.hpp>
 #include <regex>
 #include <stdexcept>
 
@@ -43,14 +42,18 @@ void require(bool accepted, const std::string& name) {
 
 }  // namespace
 
-IpoptSession::IpoptSession(const Options& options) : app_(new Ipopt::IpoptApplication(options.print_level > 0)) {
+IpoptSession::IpoptSession(const Options& options)
+    : app_(new Ipopt::IpoptApplication(options.print_level > 0)) {
   Ipopt::OptionsList& o = *app_->Options();
   require(o.SetIntegerValue("print_level", options.print_level), "print_level");
   require(o.SetStringValue("sb", "yes"), "sb");
   require(o.SetNumericValue("tol", options.tol), "tol");
   require(o.SetIntegerValue("max_iter", options.max_iter), "max_iter");
-  require(o.SetStringValue("hessian_approximation", "limited-memory"), "hessian_approximation");
-  require(o.SetIntegerValue("limited_memory_max_history", options.lbfgs_history), "limited_memory_max_history");
+  const bool limited_memory = options.hessian == Hessian::limited_memory;
+  require(o.SetStringValue("hessian_approximation", limited_memory ? "limited-memory" : "exact"),
+          "hessian_approximation");
+  require(o.SetIntegerValue("limited_memory_max_history", options.lbfgs_history),
+          "limited_memory_max_history");
   // Ipopt relaxes every bound by 1e-8 relative and later projects the variables back onto the
   // original bounds, which breaks the equality rows by up to that much: keep the bounds exact.
   require(o.SetNumericValue("bound_relax_factor", 0.0), "bound_relax_factor");
@@ -73,11 +76,12 @@ void IpoptSession::enable_warm_start() {
   require(o.SetNumericValue("mu_init", 1e-6), "mu_init");
 }
 
-void IpoptSession::enable_derivative_check(double radius, double tolerance) {
+void IpoptSession::enable_derivative_check(const DerivativeTest& test) {
   Ipopt::OptionsList& o = *app_->Options();
-  require(o.SetStringValue("derivative_test", "first-order"), "derivative_test");
-  require(o.SetNumericValue("point_perturbation_radius", radius), "point_perturbation_radius");
-  require(o.SetNumericValue("derivative_test_tol", tolerance), "derivative_test_tol");
+  require(o.SetStringValue("derivative_test", test.second_order ? "second-order" : "first-order"),
+          "derivative_test");
+  require(o.SetNumericValue("point_perturbation_radius", test.radius), "point_perturbation_radius");
+  require(o.SetNumericValue("derivative_test_tol", test.tolerance), "derivative_test_tol");
   if (!log_) {
     log_ = std::make_shared<std::string>();
     Ipopt::SmartPtr<Ipopt::Journal> journal = new StringJournal(log_);
@@ -102,36 +106,65 @@ RunStatistics IpoptSession::optimize(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp) {
 
 DerivativeCheck IpoptSession::derivative_check() const {
   if (!log_) throw std::logic_error("derivative check was not enabled");
-  DerivativeCheck check{0, *log_};
+  const std::string& log = *log_;
+  DerivativeCheck check;
   std::smatch match;
-  if (std::regex_search(*log_, match, std::regex("Derivative checker detected ([0-9]+) error")))
+  std::size_t end = std::string::npos;
+  if (std::regex_search(log, match, std::regex("Derivative checker detected ([0-9]+) error"))) {
     check.errors = std::stoi(match[1]);
-  else if (log_->find("No errors detected by derivative checker") == std::string::npos)
+    end = static_cast<std::size_t>(match.position(0) + match.length(0));
+  } else if (const std::size_t ok = log.find("No errors detected by derivative checker");
+             ok != std::string::npos) {
+    end = ok;
+  } else {
     throw std::runtime_error("Ipopt's derivative checker did not report");
+  }
+  // Keep the checker's own lines, not the solver statistics that follow.
+  const std::size_t start = std::min(log.find("Starting derivative checker"), end);
+  check.log = log.substr(start, log.find('\n', end) - start) + "\n";
   return check;
 }
 
 std::string status_name(Ipopt::ApplicationReturnStatus status) {
   switch (status) {
-    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
-    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
-    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
-    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
-    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
-    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
-    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
-    case Ipopt::Restoration_Failed: return "Restoration_Failed";
-    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
-    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
-    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
-    case Ipopt::Invalid_Option: return "Invalid_Option";
-    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
-    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
-    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
-    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
-    case Ipopt::Internal_Error: return "Internal_Error";
+    case Ipopt::Solve_Succeeded:
+      return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates:
+      return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop:
+      return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found:
+      return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed:
+      return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option:
+      return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected:
+      return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception:
+      return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown:
+      return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory:
+      return "Insufficient_Memory";
+    case Ipopt::Internal_Error:
+      return "Internal_Error";
   }
   return "unknown";
 }

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "emit/cpp_function.hpp"
+#include "emit/model_emitter.hpp"
 #include "test_functions.hpp"
 
 namespace ocpgen::emit {
@@ -61,6 +62,15 @@ TEST(EmitFunction, IsDeterministic) {
   Graph a, b;
   const test::TestFunctions ta = test::build_test_functions(a), tb = test::build_test_functions(b);
   for (std::size_t k = 0; k < ta.functions.size(); ++k) EXPECT_EQ(emit_function(ta.functions[k]), emit_function(tb.functions[k]));
+}
+
+TEST(EmitModel, IsDeterministicAndNamesTheModel) {
+  const std::vector<GeneratedFile> a = emit_model(test::aircraft_problem()), b = emit_model(test::aircraft_problem());
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].path, "aircraft_test_model.hpp");
+  EXPECT_EQ(a[0].content, b[0].content);
+  EXPECT_NE(a[0].content.find("namespace aircraft_test {"), std::string::npos);
+  EXPECT_EQ(a[0].content.find("&amp;"), std::string::npos);
 }
 
 TEST(EmitFunction, RejectsAVariableNoInputProvides) {

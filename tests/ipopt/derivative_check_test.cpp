@@ -5,7 +5,6 @@
 
 #include <array>
 #include <cmath>
-
 #include <ocpgen_reference/solve.hpp>
 
 #include "models/double_integrator.hpp"
@@ -13,8 +12,8 @@
 
 namespace {
 
-using ocpgen::IntegratorKind;
 using ipopt_test_models::Pendulum;
+using ocpgen::IntegratorKind;
 namespace ref = ocpgen::reference;
 
 // A guess that swings: theta and omega along a growing oscillation, torque alternating.
@@ -39,9 +38,13 @@ void expect_no_derivative_errors() {
   }
 }
 
-TEST(DerivativeCheck, PendulumWithRk4HasNoErrors) { expect_no_derivative_errors<Pendulum<IntegratorKind::explicit_rk4>>(); }
+TEST(DerivativeCheck, PendulumWithRk4HasNoErrors) {
+  expect_no_derivative_errors<Pendulum<IntegratorKind::explicit_rk4>>();
+}
 
-TEST(DerivativeCheck, PendulumWithRadauHasNoErrors) { expect_no_derivative_errors<Pendulum<IntegratorKind::radau_iia>>(); }
+TEST(DerivativeCheck, PendulumWithRadauHasNoErrors) {
+  expect_no_derivative_errors<Pendulum<IntegratorKind::radau_iia>>();
+}
 
 TEST(DerivativeCheck, PendulumWithGaussLegendreHasNoErrors) {
   expect_no_derivative_errors<Pendulum<IntegratorKind::gauss_legendre>>();
@@ -54,14 +57,14 @@ TEST(DerivativeCheck, NoErrorsAtThePendulumOptimum) {
   const auto solution = ref::solve<M>(x0, params);
   ASSERT_TRUE(solution.converged) << solution.status_name;
   const ref::DerivativeCheck check =
-      ref::check_derivatives<M>(x0, params, ref::Guess<M>{solution.x, solution.u}, 1e-3);
+      ref::check_derivatives<M>(x0, params, ref::Guess<M>{solution.x, solution.u}, {.radius = 1e-3});
   EXPECT_EQ(check.errors, 0) << check.log;
 }
 
 TEST(DerivativeCheck, LinearQuadraticModelHasNoErrors) {
   using M = ipopt_test_models::DoubleIntegrator<IntegratorKind::explicit_rk4>;
   const auto check = ref::check_derivatives<M>({1.0, -0.5}, ref::default_parameters<M>(),
-                                               ref::constant_guess<M>({1.0, -0.5}), 1.0);
+                                               ref::constant_guess<M>({1.0, -0.5}), {.radius = 1.0});
   EXPECT_EQ(check.errors, 0) << check.log;
 }
 

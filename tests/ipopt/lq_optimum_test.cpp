@@ -5,15 +5,14 @@
 #include <Eigen/Dense>
 #include <array>
 #include <cmath>
-
 #include <ocpgen_reference/solve.hpp>
 
 #include "models/double_integrator.hpp"
 
 namespace {
 
-using ocpgen::IntegratorKind;
 using ipopt_test_models::DoubleIntegrator;
+using ocpgen::IntegratorKind;
 
 // Stage weights vary along the horizon, so a parameter landing on the wrong node shows.
 template <class M>

@@ -3,4 +3,6 @@
 
 #include "models/pendulum.hpp"
 
-int main(int argc, char** argv) { return ocpgen::reference::solve_main<ipopt_test_models::Pendulum<>>(argc, argv); }
+int main(int argc, char** argv) {
+  return ocpgen::reference::solve_main<ipopt_test_models::Pendulum<>>(argc, argv);
+}

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-
 #include <ocpgen/integrators/integrator.hpp>
 #include <ocpgen_reference/solve.hpp>
 
@@ -14,8 +13,8 @@
 
 namespace {
 
-using ocpgen::IntegratorKind;
 using ipopt_test_models::Pendulum;
+using ocpgen::IntegratorKind;
 namespace ref = ocpgen::reference;
 constexpr std::array<double, 2> x0{0.1, 0.0};
 

@@ -6,12 +6,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <string>
-#include <vector>
-
 #include <ocpgen_reference/input_files.hpp>
 #include <ocpgen_reference/solve.hpp>
 #include <ocpgen_reference/solve_main.hpp>
+#include <string>
+#include <vector>
 
 #include "models/pendulum.hpp"
 
@@ -79,6 +78,17 @@ TEST(SolveMain, JsonReportsStatusAndObjective) {
             std::string::npos);
 }
 
+TEST(SolveMain, HessianChoiceGivesTheSameSolution) {
+  const fs::path a = scratch("lbfgs.csv"), b = scratch("newton.csv");
+  ASSERT_EQ(run({"--x0", "0.1,0", "-o", a.string()}), 0);
+  ASSERT_EQ(run({"--x0", "0.1,0", "--hessian", "finite-difference", "-o", b.string()}), 0);
+  const ref::Table ta = ref::parse_table(ref::read_text_file(a.string()));
+  const ref::Table tb = ref::parse_table(ref::read_text_file(b.string()));
+  for (int k = 0; k < M::N; ++k)
+    EXPECT_NEAR(ta.rows[k][ta.column("u_0")], tb.rows[k][tb.column("u_0")], 1e-7) << "node " << k;
+  EXPECT_EQ(run({"--x0", "0.1,0", "--hessian", "exact"}), 2);
+}
+
 TEST(SolveMain, AGuessFileIsReadBack) {
   const fs::path first = scratch("first.csv"), second = scratch("second.csv");
   ASSERT_EQ(run({"--x0", "0.1 0", "-o", first.string()}), 0);
@@ -91,12 +101,14 @@ TEST(SolveMain, AGuessFileIsReadBack) {
     EXPECT_NEAR(a.rows[k][a.column("x_0")], b.rows[k][b.column("x_0")], 1e-6) << "node " << k;
 }
 
-TEST(SolveMain, DerivativeCheckModeReportsNoErrors) { EXPECT_EQ(run({"--x0", "0.1,0", "--check-derivatives"}), 0); }
+TEST(SolveMain, DerivativeCheckModeReportsNoErrors) {
+  EXPECT_EQ(run({"--x0", "0.1,0", "--check-derivatives"}), 0);
+}
 
 TEST(SolveMain, BadInputIsAUsageError) {
-  EXPECT_EQ(run({}), 2);                                  // no x0
-  EXPECT_EQ(run({"--x0", "1,2,3"}), 2);                   // wrong size
-  EXPECT_EQ(run({"--x0", "1,x"}), 2);                     // not a number
+  EXPECT_EQ(run({}), 2);                                    // no x0
+  EXPECT_EQ(run({"--x0", "1,2,3"}), 2);                     // wrong size
+  EXPECT_EQ(run({"--x0", "1,x"}), 2);                       // not a number
   EXPECT_EQ(run({"--x0", "0,0", "--param", "41 0 1"}), 2);  // no node 41
   EXPECT_EQ(run({"--x0", "0,0", "--param", "0 1 1"}), 2);   // np = 1
   EXPECT_EQ(run({"--x0", "0,0", "--format", "xml"}), 2);
@@ -107,7 +119,8 @@ TEST(SolveMain, TheGeneratedEntryRunsAsAProgram) {
   const fs::path out = scratch("program.csv");
   const std::string program = std::string(OCPGEN_BINARY_DIR) + "/tests/ipopt/pendulum_reference";
   EXPECT_EQ(std::system((program + " --x0 0.1,0 -o " + out.string()).c_str()), 0);
-  EXPECT_EQ(ref::parse_table(ref::read_text_file(out.string())).rows.size(), static_cast<std::size_t>(M::N + 1));
+  EXPECT_EQ(ref::parse_table(ref::read_text_file(out.string())).rows.size(),
+            static_cast<std::size_t>(M::N + 1));
   EXPECT_NE(std::system((program + " --x0 0.1 2>/dev/null").c_str()), 0);
 }
 

@@ -6,7 +6,6 @@
 #include <Eigen/Dense>
 #include <array>
 #include <memory>
-#include <cstdio>
 
 #include "ocpgen/rti.hpp"
 #include "oscillator.hpp"
@@ -81,12 +80,12 @@ TEST(RtiLinearQuadratic, OneStepFromAnyGuessIsTheExactMpcSolution) {
     if (k < N) solver->set_control_guess(k, {k % 2 == 0 ? 3.0 : -1.0});
   }
   const std::array<double, 2> x0{1.5, -0.7};
+  // The QP's own tolerance bounds the accuracy of the step: ask for more than the 1e-9 checked.
   auto& tol = solver->qp_options();
   tol.tol_stat = tol.tol_eq = tol.tol_ineq = tol.tol_comp = 1e-12;
   ASSERT_EQ(solver->preparation(), ocpgen::Status::success);
   std::array<double, 1> u0{};
   ASSERT_EQ(solver->feedback(x0, u0), ocpgen::Status::success);
-  std::printf("qp its %d\n", solver->stats().qp_iterations);
 
   const Eigen::VectorXd U = exact_mpc(Eigen::Vector2d(x0[0], x0[1]), w, ref);
   ASSERT_GT(U.cwiseAbs().maxCoeff(), 0.1);  // a non-trivial solution

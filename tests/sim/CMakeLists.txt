@@ -1,7 +1,9 @@
-# The scenario simulator's library (examples/flight); absent when examples are switched off.
+# The scenario simulator's library and program (examples/flight); absent when examples are off.
 if(TARGET flight_sim_lib)
   ocpgen_add_test(sim_tests
     SOURCES trim_test.cpp plant_test.cpp reference_test.cpp schedules_test.cpp
-            scenario_file_test.cpp summary_test.cpp closed_loop_test.cpp
+            scenario_file_test.cpp summary_test.cpp closed_loop_test.cpp rti_controller_test.cpp
     LIBS flight_sim_lib)
+  ocpgen_add_test(flight_sim_cli_test SOURCES flight_sim_cli_test.cpp)
+  add_dependencies(flight_sim_cli_test flight_sim)  # the test runs the program
 endif()

@@ -1,11 +1,12 @@
 // The closed loop with the trivial controller: trim holds straight flight on the reference, and
 // the controller sees the state and the horizon data at the right times.
+#include "closed_loop.hpp"
+
 #include <gtest/gtest.h>
 
 #include <sstream>
 
 #include "attitude_reference.hpp"
-#include "closed_loop.hpp"
 #include "hold_trim_controller.hpp"
 #include "scenario_file.hpp"
 #include "summary.hpp"
@@ -43,7 +44,7 @@ class RecordingController final : public Controller {
     horizons.push_back(horizon);
     ControlResult r;
     r.u = {0.0, 0.0, 0.0, x[idx::u4]};
-    r.status = t > 1.0 ? 1 : 0;
+    r.status = t >= 1.0 ? 1 : 0;
     return r;
   }
   std::vector<double> times;

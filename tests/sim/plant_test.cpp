@@ -31,7 +31,7 @@ TEST(Plant, TightAndLooseTolerancesAgree) {
     const double scale = i < idx::v ? 150.0 : i < idx::e1 ? 50.0 : 1.0;
     worst = std::max(worst, std::abs(loose[i] - tight[i]) / scale);
   }
-  EXPECT_LT(worst, 1e-7);
+  EXPECT_LT(worst, 1e-8);  // measured: 4e-10
   // The manoeuvre really moved the aircraft off trim (so agreement is not trivial).
   EXPECT_GT(std::abs(tight[idx::omega]), 1e-2);
   EXPECT_GT(std::abs(tight[idx::e2 + 2]), 1e-2);

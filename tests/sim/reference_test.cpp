@@ -102,7 +102,8 @@ TEST(AileronFailureReference, CirclesLeftAndThenFliesLevel) {
   const Scenario s = load("aileron-failure");
   EXPECT_LT(distance(s.path.segments()[0].centre, {0, 150, 0}), 1e-9);
   const double lap = 2.0 * aircraft::pi * 150.0 / 50.0;
-  EXPECT_LT(distance(s.path.at(lap).position, {0, 0, 0}), 1e-9);  // the open-ended arc keeps circling
+  EXPECT_LT(distance(s.path.at(lap).position, {0, 0, 0}),
+            1e-9);  // the open-ended arc keeps circling
   ASSERT_TRUE(s.level_flight);
   const State level = level_flight_reference(s.path.at(20.0), s.level_flight->altitude);
   EXPECT_EQ(level[idx::e3 + 2], 1.0);

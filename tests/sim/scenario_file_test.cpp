@@ -1,10 +1,10 @@
 // Scenario files: the four shipped ones load; mistakes are reported with file and line.
+#include "scenario_file.hpp"
+
 #include <gtest/gtest.h>
 
 #include <sstream>
 #include <string>
-
-#include "scenario_file.hpp"
 
 namespace flight {
 namespace {
@@ -54,7 +54,8 @@ TEST(ScenarioFile, ReadsEveryKeyword) {
 }
 
 TEST(ScenarioFile, ErrorsNameFileAndLine) {
-  EXPECT_EQ(error_of(header + "line 100\nbanana 3\n"), "bad.scn:5: error: unknown keyword 'banana'");
+  EXPECT_EQ(error_of(header + "line 100\nbanana 3\n"),
+            "bad.scn:5: error: unknown keyword 'banana'");
   EXPECT_EQ(error_of("name x\nduration ten\n"),
             "bad.scn:2: error: 'ten' is not a number (argument 1 of 'duration')");
   EXPECT_EQ(error_of("name x\nduration -3\n"),

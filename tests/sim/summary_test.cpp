@@ -1,11 +1,12 @@
 // The summary figures and completion checks on a synthetic run whose answers are known.
+#include "summary.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <sstream>
 
 #include "scenario_file.hpp"
-#include "summary.hpp"
 #include "summary_report.hpp"
 
 namespace flight {
@@ -17,9 +18,9 @@ Scenario parse(const std::string& text) {
 }
 
 // Level flight along +x at 50 m/s, 1 s samples; the position 3 m above the reference.
-RunRecord straight_run(int samples) {
+RunRecord straight_run(int samples, const std::string& name = "synthetic") {
   RunRecord run;
-  run.scenario = "synthetic";
+  run.scenario = name;
   run.controller = "test";
   for (int i = 0; i < samples; ++i) {
     PlantSample p{};
@@ -47,8 +48,8 @@ TEST(Summary, EnvelopeRatiosUseTheWorstRowOfEachQuantity) {
   run.samples[2].envelope = {1.53, 62.0, -1.8e5, 4.2e4};
   run.samples[3].envelope = {-0.21, 40.0, 9e4, -8.4e4};
   const ScenarioSummary s = summarize(parse("name s\nduration 4\nairspeed 50\nline\n"), run);
-  EXPECT_NEAR(s.envelope[0].physical, 1.05, 1e-12);    // -CL / 0.2 with CL = -0.21
-  EXPECT_NEAR(s.envelope[0].backed_off, 1.53 / 1.2, 1e-12);  // 1.275 beats -0.21 / 0.16 = 1.3125?
+  EXPECT_NEAR(s.envelope[0].physical, 1.05, 1e-12);           // -CL / 0.2 with CL = -0.21
+  EXPECT_NEAR(s.envelope[0].backed_off, 0.21 / 0.16, 1e-12);  // beats 1.53 / 1.2 = 1.275
   EXPECT_NEAR(s.envelope[1].physical, 62.0 / 63.0, 1e-12);
   EXPECT_NEAR(s.envelope[1].backed_off, 62.0 / 59.85, 1e-12);
   EXPECT_NEAR(s.envelope[2].physical, 1.0, 1e-12);
@@ -141,9 +142,10 @@ TEST(Summary, FinalChecksOnTheLastSample) {
 }
 
 TEST(SummaryReport, JsonIsKeyedByScenarioAndMarkdownHasOneRowEach) {
-  const ScenarioSummary a = summarize(parse("name a\nduration 4\nairspeed 50\nline\n"), straight_run(5));
-  ScenarioSummary b = a;
-  b.name = "b";
+  const ScenarioSummary a =
+      summarize(parse("name a\nduration 4\nairspeed 50\nline\n"), straight_run(5, "a"));
+  const ScenarioSummary b =
+      summarize(parse("name b\nduration 4\nairspeed 50\nline\n"), straight_run(5, "b"));
   const std::string json = summary_json({a, b});
   EXPECT_NE(json.find("\"a\": {"), std::string::npos);
   EXPECT_NE(json.find("\"b\": {"), std::string::npos);

@@ -1,10 +1,12 @@
-// The simulator's trim against the trim table of shared/spec/aircraft-model.md, to its printed digits.
+// The simulator's trim against the trim table of shared/spec/aircraft-model.md, to its printed
+// digits.
+#include "trim.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "aircraft_plant.hpp"
-#include "trim.hpp"
 
 namespace flight {
 namespace {

@@ -1,13 +1,12 @@
 #pragma once
 // The plain-text inputs of the reference's command line: number lists (x0), parameter overrides
 // and CSV tables (an initial guess in write_csv's format). '#' starts a comment everywhere.
-#include <stdexcept>
-#include <string>
-#include <vector>
-
 #include <fmt/format.h>
 
 #include <ocpgen_reference/solution.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace ocpgen::reference {
 

@@ -3,11 +3,9 @@
 // Hessian, silent unless asked), optional warm start, optional capture of Ipopt's log.
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpTNLP.hpp>
-
 #include <memory>
-#include <string>
-
 #include <ocpgen_reference/solution.hpp>
+#include <string>
 
 namespace ocpgen::reference {
 
@@ -22,9 +20,17 @@ struct RunStatistics {
   double cpu_time = 0.0;
 };
 
-// What Ipopt's derivative checker (derivative_test first-order) reported.
+// How to run Ipopt's derivative checker: at a random point within `radius` of the starting point,
+// relative tolerance `tolerance`; second order also checks eval_h (needs Hessian::finite_difference).
+struct DerivativeTest {
+  double radius = 0.1;
+  double tolerance = 1e-4;
+  bool second_order = false;
+};
+
+// What Ipopt's derivative checker reported.
 struct DerivativeCheck {
-  int errors = 0;   // entries of grad f and jac g outside derivative_test_tol
+  int errors = 0;   // entries of grad f, jac g (and the Hessian) outside derivative_test_tol
   std::string log;  // the checker's own lines, for the reader of a failing test
 };
 
@@ -38,8 +44,8 @@ class IpoptSession {
   // Start from the primal-dual point the TNLP gives (a previous solution), pushed only slightly
   // into the interior, with a small initial barrier parameter.
   void enable_warm_start();
-  // Run the derivative checker before iterating; `radius` perturbs the point it checks at.
-  void enable_derivative_check(double radius, double tolerance);
+  // Run the derivative checker before iterating.
+  void enable_derivative_check(const DerivativeTest& test);
   RunStatistics optimize(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp);
   // Parses the captured log; throws std::runtime_error if the checker did not run.
   DerivativeCheck derivative_check() const;

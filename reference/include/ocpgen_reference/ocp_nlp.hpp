@@ -3,22 +3,24 @@
 // linearises, with the same integrator (one ocpgen::Integrator<M> per shooting interval, so
 // collocation warm starts stay per interval), the same least-squares costs, bounds and soft rows.
 // Variable and row order: nlp_layout.hpp. First derivatives are exact (integrator sensitivities,
-// model Jacobians); the Hessian is left to Ipopt's limited-memory quasi-Newton update because the
-// integrator provides no second-order sensitivities (eval_h returns false).
-#include <coin/IpTNLP.hpp>
-
+// model Jacobians). The integrator has no second-order sensitivities, so the Hessian is either
+// Ipopt's limited-memory update (the default: eval_h is then never called) or central differences
+// of the exact Lagrangian gradient (lagrangian_hessian.hpp), chosen by Options::hessian.
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <coin/IpTNLP.hpp>
 #include <memory>
-#include <stdexcept>
-#include <vector>
-
 #include <ocpgen/integrators/integrator.hpp>
 #include <ocpgen/model.hpp>
+#include <ocpgen_reference/converged_integration.hpp>
 #include <ocpgen_reference/ipopt_session.hpp>
+#include <ocpgen_reference/lagrangian_hessian.hpp>
 #include <ocpgen_reference/nlp_layout.hpp>
 #include <ocpgen_reference/solution.hpp>
+#include <ocpgen_reference/triplet_sinks.hpp>
+#include <stdexcept>
+#include <vector>
 
 namespace ocpgen::reference {
 
@@ -31,10 +33,16 @@ class OcpNlp final : public Ipopt::TNLP {
   static constexpr int nsh = M::nsh, nshN = M::nshN, nbx = M::nbx, nbu = M::nbu;
 
   OcpNlp(const std::array<double, nx>& x0, Parameters<M> params, const Guess<M>& guess)
-      : x0_(x0), params_(std::move(params)), w0_(L::n, 0.0),
+      : x0_(x0),
+        params_(std::move(params)),
+        hessian_(params_),
+        w0_(L::n, 0.0),
         integrators_(std::make_unique<Integrator<M>[]>(N)),
-        cached_w_(L::n, std::nan("")), phi_(static_cast<std::size_t>(N) * nx), sensitivities_(static_cast<std::size_t>(N) * nx * nz),
-        has_value_(N, false), has_sensitivities_(N, false) {
+        cached_w_(L::n, std::nan("")),
+        phi_(static_cast<std::size_t>(N) * nx),
+        sensitivities_(static_cast<std::size_t>(N) * nx * nz),
+        has_value_(N, false),
+        has_sensitivities_(N, false) {
     if (params_.size() != static_cast<std::size_t>(N + 1))
       throw std::invalid_argument("OcpNlp: need N+1 parameter vectors");
     if (guess.x.size() != static_cast<std::size_t>(N + 1) || guess.u.size() != static_cast<std::size_t>(N))
@@ -61,13 +69,13 @@ class OcpNlp final : public Ipopt::TNLP {
     n = L::n;
     m = L::m;
     nnz_jac_g = L::jacobian_nonzeros;
-    nnz_h_lag = 0;
+    nnz_h_lag = LagrangianHessian<M>::nonzeros;
     index_style = C_STYLE;
     return true;
   }
 
-  bool get_bounds_info(Ipopt::Index, Ipopt::Number* w_l, Ipopt::Number* w_u, Ipopt::Index,
-                       Ipopt::Number* g_l, Ipopt::Number* g_u) override {
+  bool get_bounds_info(Ipopt::Index, Ipopt::Number* w_l, Ipopt::Number* w_u, Ipopt::Index, Ipopt::Number* g_l,
+                       Ipopt::Number* g_u) override {
     std::fill(w_l, w_l + L::n, -infinity);
     std::fill(w_u, w_u + L::n, infinity);
     std::array<double, nbx> lbx{}, ubx{};
@@ -95,7 +103,8 @@ class OcpNlp final : public Ipopt::TNLP {
   }
 
   bool get_starting_point(Ipopt::Index, bool init_w, Ipopt::Number* w, bool init_z, Ipopt::Number* z_l,
-                          Ipopt::Number* z_u, Ipopt::Index, bool init_lambda, Ipopt::Number* lambda) override {
+                          Ipopt::Number* z_u, Ipopt::Index, bool init_lambda,
+                          Ipopt::Number* lambda) override {
     if (init_w) std::copy(w0_.begin(), w0_.end(), w);
     if (init_z) {
       if (z_lower0_.empty()) return false;
@@ -141,7 +150,7 @@ class OcpNlp final : public Ipopt::TNLP {
   bool eval_jac_g(Ipopt::Index, const Ipopt::Number* w, bool, Ipopt::Index, Ipopt::Index nele,
                   Ipopt::Index* rows, Ipopt::Index* cols, Ipopt::Number* values) override {
     if (values == nullptr) {
-      StructureSink sink{rows, cols};
+      PatternSink sink{rows, cols};
       walk_jacobian(nullptr, sink);
       return sink.count == nele;
     }
@@ -151,10 +160,16 @@ class OcpNlp final : public Ipopt::TNLP {
     return std::all_of(values, values + nele, [](double v) { return std::isfinite(v); });
   }
 
-  // No exact Hessian: Ipopt runs with hessian_approximation limited-memory (ipopt_session.cpp).
-  bool eval_h(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Number, Ipopt::Index, const Ipopt::Number*,
-              bool, Ipopt::Index, Ipopt::Index*, Ipopt::Index*, Ipopt::Number*) override {
-    return false;
+  bool eval_h(Ipopt::Index, const Ipopt::Number* w, bool, Ipopt::Number obj_factor, Ipopt::Index,
+              const Ipopt::Number* lambda, bool, Ipopt::Index nele, Ipopt::Index* rows, Ipopt::Index* cols,
+              Ipopt::Number* values) override {
+    if (values == nullptr) {
+      PatternSink sink{rows, cols};
+      hessian_.walk(sink, nullptr, 0.0, nullptr);
+      return sink.count == nele;
+    }
+    ValueSink sink{values};
+    return hessian_.walk(sink, w, obj_factor, lambda) && sink.count == nele;
   }
 
   void finalize_solution(Ipopt::SolverReturn, Ipopt::Index, const Ipopt::Number* w, const Ipopt::Number* z_l,
@@ -189,24 +204,6 @@ class OcpNlp final : public Ipopt::TNLP {
 
  private:
   static constexpr double infinity = ipopt_infinity;
-
-  struct StructureSink {
-    static constexpr bool wants_values = false;
-    Ipopt::Index* rows;
-    Ipopt::Index* cols;
-    int count = 0;
-    void put(int row, int col, double) {
-      rows[count] = row;
-      cols[count] = col;
-      ++count;
-    }
-  };
-  struct ValueSink {
-    static constexpr bool wants_values = true;
-    Ipopt::Number* values;
-    int count = 0;
-    void put(int, int, double value) { values[count++] = value; }
-  };
 
   const double* p(int k) const { return params_[k].data(); }
 
@@ -307,45 +304,17 @@ class OcpNlp final : public Ipopt::TNLP {
   // Phi_k and, if asked, [Sx Su] (column-major, nx x nz) at the current iterate, each computed once.
   bool integrate(int k, const double* w, bool sensitivities) {
     if (sensitivities ? has_sensitivities_[k] : has_value_[k]) return true;
-    double* phi = phi_.data() + k * nx;
     double* S = sensitivities_.data() + static_cast<std::size_t>(k) * nx * nz;
     std::array<double, nx> x_next{};
-    if (!has_value_[k] && !converge_collocation(k, w)) return false;
-    const Status status = integrators_[k].integrate(w + L::x(k), w + L::u(k), p(k), x_next.data(),
-                                                    sensitivities ? S : nullptr,
-                                                    sensitivities ? S + nx * nx : nullptr);
-    if (status != Status::success) return false;
+    if (integrate_converged<M>(integrators_[k], w + L::x(k), w + L::u(k), p(k), x_next.data(),
+                               sensitivities ? S : nullptr,
+                               sensitivities ? S + nx * nx : nullptr) != Status::success)
+      return false;
     // Keep the value Ipopt already saw in eval_g, so g and its Jacobian describe one point.
-    if (!has_value_[k]) std::copy(x_next.begin(), x_next.end(), phi);
+    if (!has_value_[k]) std::copy(x_next.begin(), x_next.end(), phi_.data() + k * nx);
     has_value_[k] = true;
     has_sensitivities_[k] = has_sensitivities_[k] || sensitivities;
     return true;
-  }
-
-  // A collocation integrator runs a fixed number of Newton iterations from its warm start, so one
-  // call is a function of the call history, not of (x, u) alone. Repeating the call until x_next
-  // settles solves the collocation equations, making Phi the exact collocation map: the NLP whose
-  // solution is also the fixed point of the RTI solver's full SQP (its warm starts converge too).
-  bool converge_collocation(int k, const double* w) {
-    if constexpr (M::integrator == IntegratorKind::explicit_rk4) {
-      return true;
-    } else {
-      constexpr int max_calls = 100;
-      std::array<double, nx> previous{}, current{};
-      for (int call = 0; call < max_calls; ++call) {
-        if (integrators_[k].integrate(w + L::x(k), w + L::u(k), p(k), current.data(), nullptr, nullptr) !=
-            Status::success)
-          return false;
-        double change = 0.0, size = 1.0;
-        for (int i = 0; i < nx; ++i) {
-          change = std::max(change, std::abs(current[i] - previous[i]));
-          size = std::max(size, std::abs(current[i]));
-        }
-        if (call > 0 && change <= 1e-13 * size) return true;
-        previous = current;
-      }
-      return false;
-    }
   }
 
   // One traversal for both the sparsity pattern and the values, so the two cannot disagree.
@@ -386,6 +355,7 @@ class OcpNlp final : public Ipopt::TNLP {
 
   std::array<double, nx> x0_;
   Parameters<M> params_;
+  LagrangianHessian<M> hessian_;  // reads params_
   std::vector<double> w0_, z_lower0_, z_upper0_, lambda0_;
   std::unique_ptr<Integrator<M>[]> integrators_;
   std::vector<double> cached_w_, phi_, sensitivities_;

@@ -3,10 +3,9 @@
 // and the solution with Ipopt's statistics and multipliers.
 #include <array>
 #include <map>
+#include <ocpgen/model.hpp>
 #include <string>
 #include <vector>
-
-#include <ocpgen/model.hpp>
 
 namespace ocpgen::reference {
 
@@ -33,11 +32,16 @@ Guess<M> constant_guess(const std::array<double, M::nx>& x0) {
           std::vector<std::array<double, M::nu>>(M::N, std::array<double, M::nu>{})};
 }
 
+// Ipopt's Hessian of the Lagrangian: its limited-memory BFGS update, or central differences of the
+// exact gradient (Newton-like steps, ~1e-10 accurate, 2 (nx+nu) integrations per node and Hessian).
+enum class Hessian { limited_memory, finite_difference };
+
 struct Options {
-  double tol = 1e-10;       // Ipopt's scaled NLP error tolerance
+  double tol = 1e-10;  // Ipopt's scaled NLP error tolerance
   int max_iter = 3000;
-  int print_level = 0;      // Ipopt's console verbosity: 0 is silent, 5 is Ipopt's default
-  int lbfgs_history = 20;   // pairs kept by the limited-memory Hessian (Ipopt's default is 6)
+  int print_level = 0;  // Ipopt's console verbosity: 0 is silent, 5 is Ipopt's default
+  Hessian hessian = Hessian::limited_memory;
+  int lbfgs_history = 20;  // pairs kept by the limited-memory Hessian (Ipopt's default is 6)
   // Any further Ipopt option, by type, e.g. strings["mu_strategy"] = "adaptive".
   std::map<std::string, std::string> strings;
   std::map<std::string, double> numbers;
@@ -48,17 +52,17 @@ struct Options {
 // z_U'(w - w_U), with g the constraint rows of NlpLayout.
 template <OcpModel M>
 struct Solution {
-  int status = -1;            // Ipopt::ApplicationReturnStatus
+  int status = -1;  // Ipopt::ApplicationReturnStatus
   std::string status_name;
-  bool converged = false;     // Ipopt reported Solve_Succeeded
+  bool converged = false;  // Ipopt reported Solve_Succeeded
   int iterations = 0;
   double objective = 0.0;
-  double cpu_time = 0.0;      // seconds, Ipopt's own count
-  std::vector<std::array<double, M::nx>> x;     // N+1
-  std::vector<std::array<double, M::nu>> u;     // N
+  double cpu_time = 0.0;                           // seconds, Ipopt's own count
+  std::vector<std::array<double, M::nx>> x;        // N+1
+  std::vector<std::array<double, M::nu>> u;        // N
   std::vector<std::array<double, M::nsh>> sl, su;  // N, soft stage rows
   std::array<double, M::nshN> slN{}, suN{};        // soft terminal rows
-  std::vector<std::array<double, M::nx>> pi;    // N+1: pi[0] of x_0 = x0, pi[k+1] of Phi_k - x_{k+1}
+  std::vector<std::array<double, M::nx>> pi;       // N+1: pi[0] of x_0 = x0, pi[k+1] of Phi_k - x_{k+1}
   std::vector<std::array<double, M::nh>> lam_h;    // N: d(Lagrangian)/dh_k, both rows of a soft row summed
   std::array<double, M::nhN> lam_hN{};
   // Ipopt's raw vectors, for a warm start

@@ -7,16 +7,15 @@
 // Row k holds node k: u is empty at k = N, whose sl, su, lam_h are the terminal ones (columns beyond
 // a node's own count are empty). pi of row k is the multiplier of the row that defines x_k
 // (x_0 = x0 for k = 0, continuity of interval k-1 otherwise).
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <ocpgen_reference/solution.hpp>
 #include <ostream>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
-
-#include <ocpgen_reference/solution.hpp>
 
 namespace ocpgen::reference {
 
@@ -41,7 +40,10 @@ std::string json_rows(const std::vector<std::array<double, n>>& rows) {
 
 // `count` cells named prefix_j; the first `used` hold values[j], the rest stay empty.
 inline void csv_cells(std::string& line, int count, int used, const double* values) {
-  for (int j = 0; j < count; ++j) line += "," + (j < used ? number(values[j]) : std::string());
+  for (int j = 0; j < count; ++j) {
+    line += ',';
+    if (j < used) line += number(values[j]);
+  }
 }
 
 inline void csv_names(std::string& line, const char* prefix, int count) {
@@ -54,7 +56,8 @@ template <OcpModel M>
 void write_csv(std::ostream& out, const Solution<M>& s) {
   constexpr int ns = std::max(M::nsh, M::nshN), nhmax = std::max(M::nh, M::nhN);
   out << fmt::format("# status={} converged={} iterations={} objective={} cpu_time={}\n", s.status_name,
-                     s.converged ? 1 : 0, s.iterations, detail::number(s.objective), detail::number(s.cpu_time));
+                     s.converged ? 1 : 0, s.iterations, detail::number(s.objective),
+                     detail::number(s.cpu_time));
   std::string header = "k";
   detail::csv_names(header, "x", M::nx);
   detail::csv_names(header, "u", M::nu);

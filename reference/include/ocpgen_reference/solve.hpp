@@ -2,7 +2,6 @@
 // The host API: solve one OCP instance of any Model with Ipopt, cold or warm-started, and run
 // Ipopt's derivative checker on the NLP.
 #include <array>
-
 #include <ocpgen/model.hpp>
 #include <ocpgen_reference/ipopt_session.hpp>
 #include <ocpgen_reference/ocp_nlp.hpp>
@@ -37,15 +36,16 @@ Solution<M> solve(const std::array<double, M::nx>& x0, const Parameters<M>& para
 
 // Cold start from x_k = x0, u_k = 0.
 template <OcpModel M>
-Solution<M> solve(const std::array<double, M::nx>& x0, const Parameters<M>& params, const Options& options = {}) {
+Solution<M> solve(const std::array<double, M::nx>& x0, const Parameters<M>& params,
+                  const Options& options = {}) {
   return solve<M>(x0, params, constant_guess<M>(x0), options);
 }
 
 // Warm start from a previous solution (primal and dual), e.g. of the previous NMPC step or of the
 // same problem with slightly different x0 or parameters.
 template <OcpModel M>
-Solution<M> solve(const std::array<double, M::nx>& x0, const Parameters<M>& params, const Solution<M>& previous,
-                  const Options& options = {}) {
+Solution<M> solve(const std::array<double, M::nx>& x0, const Parameters<M>& params,
+                  const Solution<M>& previous, const Options& options = {}) {
   IpoptSession session(options);
   session.enable_warm_start();
   Ipopt::SmartPtr<OcpNlp<M>> nlp = new OcpNlp<M>(x0, params, constant_guess<M>(x0));
@@ -53,15 +53,16 @@ Solution<M> solve(const std::array<double, M::nx>& x0, const Parameters<M>& para
   return detail::run<M>(session, nlp);
 }
 
-// Ipopt's first-order derivative checker (forward differences of f and g against eval_grad_f and
-// eval_jac_g) at a random point within `radius` of the guess; no iterations are taken.
+// Ipopt's derivative checker (forward differences of f and g against eval_grad_f and eval_jac_g,
+// and of the gradients against eval_h if second order) near the guess; no iterations are taken.
 template <OcpModel M>
 DerivativeCheck check_derivatives(const std::array<double, M::nx>& x0, const Parameters<M>& params,
-                                  const Guess<M>& at, double radius = 0.1, double tolerance = 1e-4) {
+                                  const Guess<M>& at, const DerivativeTest& test = {}) {
   Options options;
   options.max_iter = 0;
+  if (test.second_order) options.hessian = Hessian::finite_difference;
   IpoptSession session(options);
-  session.enable_derivative_check(radius, tolerance);
+  session.enable_derivative_check(test);
   Ipopt::SmartPtr<OcpNlp<M>> nlp = new OcpNlp<M>(x0, params, at);
   session.optimize(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
   return session.derivative_check();

@@ -3,27 +3,25 @@
 //   int main(int argc, char** argv) { return ocpgen::reference::solve_main<name::Model>(argc, argv); }
 // Usage: <name>_reference --x0 "v,v,..." | --x0-file F  [--params F] [--param "node index value..."]
 //          [--guess F.csv] [--output F.csv|F.json|-] [--format csv|json] [--tol T] [--max-iter K]
-//          [--print-level L] [--check-derivatives]
+//          [--print-level L] [--hessian limited-memory|finite-difference] [--check-derivatives]
 // Exit status: 0 solved (or no derivative errors), 1 Ipopt did not converge (the solution is still
 // written) or the checker found errors, 2 bad usage or input, 3 any other failure.
 #include <CLI/CLI.hpp>
-
 #include <fstream>
 #include <iostream>
-#include <string>
-#include <vector>
-
 #include <ocpgen_reference/input_files.hpp>
 #include <ocpgen_reference/solution_io.hpp>
 #include <ocpgen_reference/solve.hpp>
+#include <string>
+#include <vector>
 
 namespace ocpgen::reference {
 
 template <OcpModel M>
 int solve_main(int argc, char** argv) {
-  CLI::App cli{fmt::format("Solve the model's OCP (nx = {}, nu = {}, np = {}, N = {}) with Ipopt", M::nx, M::nu,
-                           M::np, M::N)};
-  std::string x0_list, x0_file, params_file, guess_file, output = "-", format;
+  CLI::App cli{fmt::format("Solve the model's OCP (nx = {}, nu = {}, np = {}, N = {}) with Ipopt", M::nx,
+                           M::nu, M::np, M::N)};
+  std::string x0_list, x0_file, params_file, guess_file, output = "-", format, hessian = "limited-memory";
   std::vector<std::string> param_lines;
   Options options;
   bool check = false;
@@ -38,7 +36,10 @@ int solve_main(int argc, char** argv) {
   cli.add_option("--tol", options.tol, "Ipopt's tol");
   cli.add_option("--max-iter", options.max_iter, "Ipopt's max_iter");
   cli.add_option("--print-level", options.print_level, "Ipopt's print_level (0 = silent)");
-  cli.add_flag("--check-derivatives", check, "run Ipopt's first-order derivative checker at the guess instead");
+  cli.add_option("--hessian", hessian, "limited-memory (default) or finite-difference")
+      ->check(CLI::IsMember({"limited-memory", "finite-difference"}));
+  cli.add_flag("--check-derivatives", check,
+               "run Ipopt's first-order derivative checker at the guess instead");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -48,19 +49,23 @@ int solve_main(int argc, char** argv) {
     return 2;
   }
 
+  options.hessian = hessian == "finite-difference" ? Hessian::finite_difference : Hessian::limited_memory;
   try {
-    if (x0_list.empty() == x0_file.empty()) throw std::invalid_argument("give exactly one of --x0, --x0-file");
+    if (x0_list.empty() == x0_file.empty())
+      throw std::invalid_argument("give exactly one of --x0, --x0-file");
     const std::vector<double> x0_values = parse_numbers(x0_file.empty() ? x0_list : read_text_file(x0_file));
     if (x0_values.size() != static_cast<std::size_t>(M::nx))
-      throw std::invalid_argument(fmt::format("x0 has {} numbers, the model {} states", x0_values.size(), M::nx));
+      throw std::invalid_argument(
+          fmt::format("x0 has {} numbers, the model {} states", x0_values.size(), M::nx));
     std::array<double, M::nx> x0{};
     std::copy(x0_values.begin(), x0_values.end(), x0.begin());
 
     Parameters<M> params = default_parameters<M>();
-    if (!params_file.empty()) apply_overrides<M>(params, parse_parameter_overrides(read_text_file(params_file)));
+    if (!params_file.empty())
+      apply_overrides<M>(params, parse_parameter_overrides(read_text_file(params_file)));
     for (const std::string& line : param_lines) apply_overrides<M>(params, parse_parameter_overrides(line));
-    const Guess<M> guess =
-        guess_file.empty() ? constant_guess<M>(x0) : guess_from_table<M>(parse_table(read_text_file(guess_file)));
+    const Guess<M> guess = guess_file.empty() ? constant_guess<M>(x0)
+                                              : guess_from_table<M>(parse_table(read_text_file(guess_file)));
 
     if (check) {
       const DerivativeCheck result = check_derivatives<M>(x0, params, guess);

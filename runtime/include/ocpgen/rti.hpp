@@ -107,7 +107,8 @@ class RtiSolver {
   Qp qp_;
   QpSolution qp_solution_;
   QpSolution duals_;
-  qp::RiccatiIpm<dims> ipm_;
+  // Value-initialised: zeroed before first use, so nothing the QP reads is indeterminate.
+  qp::RiccatiIpm<dims> ipm_{};
 };
 
 }  // namespace ocpgen

@@ -78,8 +78,9 @@ double RtiSolver<M>::kkt_residual(const State& x0) const noexcept {
       const double sli = j >= 0 ? sl(j) : 0.0, sui = j >= 0 ? su(j) : 0.0;
       kkt.row(lg(i) - sli, ug(i) + sui, lam_lg(i), lam_ug(i));
       if (j < 0) continue;
-      kkt.raise(kkt.stationarity, Zl(j) * sli + zl(j) - lam_lg(i) - lam_sl(j));
-      kkt.raise(kkt.stationarity, Zu(j) * sui + zu(j) - lam_ug(i) - lam_su(j));
+      // A side with an infinite bound has no slack (qp/ocp_qp.hpp), hence no condition.
+      if (std::isfinite(lg(i))) kkt.raise(kkt.stationarity, Zl(j) * sli + zl(j) - lam_lg(i) - lam_sl(j));
+      if (std::isfinite(ug(i))) kkt.raise(kkt.stationarity, Zu(j) * sui + zu(j) - lam_ug(i) - lam_su(j));
       kkt.row(-sli, inf, lam_sl(j), 0.0);  // sl >= 0
       kkt.row(-sui, inf, lam_su(j), 0.0);  // su >= 0
     }

@@ -5,7 +5,6 @@
 // optimum follows from the discrete Riccati recursion whatever the integrator.
 // Parameters: the weights q_pos, q_vel, r (stage weights are these times dt; terminal = q).
 #include <array>
-
 #include <ocpgen/model.hpp>
 
 #include "dense_forward.hpp"
@@ -58,7 +57,8 @@ struct DoubleIntegrator {
   }
   static void terminal_weights(const double* p, double* w) noexcept { w[0] = p[0], w[1] = p[1]; }
 
-  static void stage_constraint(const double*, const double*, const double*, double*, double*, double*) noexcept {}
+  static void stage_constraint(const double*, const double*, const double*, double*, double*,
+                               double*) noexcept {}
   static void stage_constraint_bounds(const double*, double*, double*) noexcept {}
   static void terminal_constraint(const double*, const double*, double*, double*) noexcept {}
   static void terminal_constraint_bounds(const double*, double*, double*) noexcept {}

@@ -8,16 +8,15 @@
 #include <array>
 #include <cmath>
 #include <limits>
-
 #include <ocpgen/model.hpp>
 
 #include "dense_forward.hpp"
 
 namespace ipopt_test_models {
 
-template <ocpgen::IntegratorKind kind = ocpgen::IntegratorKind::explicit_rk4>
+template <ocpgen::IntegratorKind kind = ocpgen::IntegratorKind::explicit_rk4, int horizon = 40>
 struct Pendulum {
-  static constexpr int nx = 2, nu = 1, np = 1, N = 40;
+  static constexpr int nx = 2, nu = 1, np = 1, N = horizon;
   static constexpr int ny = 3, nyN = 2, nh = 2, nhN = 1, nbx = 1, nbu = 1, nsh = 1, nshN = 1;
   static constexpr double dt = 0.1;
   static constexpr ocpgen::IntegratorKind integrator = kind;

@@ -46,12 +46,14 @@ class Collocation {
   }
 
   // Sx (nx x nx) and Su (nx x nu) are column-major; pass nullptr for both to skip sensitivities.
-  // On a non-finite result the warm start is dropped, so one bad call does not poison the next.
+  // On a non-finite result, or a Newton iteration that does not contract, the status is
+  // numerical_failure and the warm start is dropped, so one bad call does not poison the next.
   Status integrate(WarmStart& warm, const double* x, const double* u, const double* p,
                    double* x_next, double* Sx, double* Su) noexcept {
     const bool sens = Sx != nullptr && Su != nullptr;
     for (int i = 0; i < nx; ++i) xk_(i) = x[i];
     if (sens) S_.setIdentity();  // [I 0]
+    bool contracting = true;
     for (int step = 0; step < steps; ++step) {
       StageVector K(warm.K.data() + step * nK);
       if (!warm.valid) {
@@ -59,10 +61,18 @@ class Collocation {
         for (int i = 0; i < s; ++i) K.template segment<nx>(i * nx) = f_;
       }
       if (step == 0) factorise_at(K, u, p);
+      double first = 0.0, last = 0.0;
       for (int it = 0; it < M::newton_iterations; ++it) {
         residual(K, u, p);
-        K -= lu_.solve(G_);
+        dK_.col(0) = lu_.solve(G_);
+        K -= dK_.col(0);
+        last = dK_.col(0).template lpNorm<Eigen::Infinity>();
+        if (it == 0) first = last;
       }
+      // A simplified Newton iteration that does not contract (e.g. started from a stale warm
+      // start far from the solution) gives a finite but wrong result: report it as a failure.
+      contracting = contracting && (M::newton_iterations == 1 || !(last > 0.5 * first) ||
+                                    last <= 1e-10 * (1.0 + K.template lpNorm<Eigen::Infinity>()));
       if (sens || step + 1 < steps) factorise_at(K, u, p);
       if (sens) {
         for (int i = 0; i < s; ++i) {
@@ -75,7 +85,7 @@ class Collocation {
       for (int i = 0; i < s; ++i) xk_ += (h * tableau.b[i]) * K.template segment<nx>(i * nx);
     }
     for (int i = 0; i < nx; ++i) x_next[i] = xk_(i);
-    bool finite = all_finite(xk_.data(), nx) && all_finite(warm.K.data(), steps * nK);
+    bool finite = contracting && all_finite(xk_.data(), nx) && all_finite(warm.K.data(), steps * nK);
     if (sens) {
       for (int i = 0; i < nx * nx; ++i) Sx[i] = S_.data()[i];
       for (int i = 0; i < nx * nu; ++i) Su[i] = S_.data()[nx * nx + i];

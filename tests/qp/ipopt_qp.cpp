@@ -1,0 +1,109 @@
+#include "ipopt_qp.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpTNLP.hpp>
+
+namespace ocpgen::qp::test {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+// Dense TNLP: every entry of G and of the lower triangle of H is a structural nonzero.
+class DenseQpNlp : public Ipopt::TNLP {
+ public:
+  DenseQpNlp(const FullSpaceQp& qp, IpoptQpResult& out) : qp_(qp), out_(out) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
+                    IndexStyleEnum& style) override {
+    n = static_cast<Index>(qp_.c.size());
+    m = static_cast<Index>(qp_.gl.size());
+    nnz_jac = n * m;
+    nnz_h = n * (n + 1) / 2;
+    style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number* gl, Number* gu) override {
+    for (Index i = 0; i < n; ++i) xl[i] = qp_.zl(i), xu[i] = qp_.zu(i);
+    for (Index i = 0; i < m; ++i) gl[i] = qp_.gl(i), gu[i] = qp_.gu(i);
+    return true;
+  }
+  bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool,
+                          Number*) override {
+    for (Index i = 0; i < n; ++i) x[i] = 0.0;
+    return true;
+  }
+  bool eval_f(Index n, const Number* x, bool, Number& f) override {
+    const Eigen::Map<const Eigen::VectorXd> z(x, n);
+    f = 0.5 * z.dot(qp_.H * z) + qp_.c.dot(z);
+    return true;
+  }
+  bool eval_grad_f(Index n, const Number* x, bool, Number* g) override {
+    Eigen::Map<Eigen::VectorXd>(g, n) = qp_.H * Eigen::Map<const Eigen::VectorXd>(x, n) + qp_.c;
+    return true;
+  }
+  bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
+    Eigen::Map<Eigen::VectorXd>(g, m) = qp_.G * Eigen::Map<const Eigen::VectorXd>(x, n);
+    return true;
+  }
+  bool eval_jac_g(Index n, const Number*, bool, Index m, Index, Index* row, Index* col,
+                  Number* values) override {
+    Index e = 0;
+    for (Index i = 0; i < m; ++i)
+      for (Index j = 0; j < n; ++j, ++e) {
+        if (values) values[e] = qp_.G(i, j);
+        else row[e] = i, col[e] = j;
+      }
+    return true;
+  }
+  bool eval_h(Index n, const Number*, bool, Number obj_factor, Index, const Number*, bool, Index,
+              Index* row, Index* col, Number* values) override {
+    Index e = 0;
+    for (Index i = 0; i < n; ++i)
+      for (Index j = 0; j <= i; ++j, ++e) {
+        if (values) values[e] = obj_factor * qp_.H(i, j);
+        else row[e] = i, col[e] = j;
+      }
+    return true;
+  }
+  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number* zl,
+                         const Number* zu, Index m, const Number*, const Number* lambda,
+                         Number obj, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    out_.solved = status == Ipopt::SUCCESS;
+    out_.z = Eigen::Map<const Eigen::VectorXd>(x, n);
+    out_.z_lower = Eigen::Map<const Eigen::VectorXd>(zl, n);
+    out_.z_upper = Eigen::Map<const Eigen::VectorXd>(zu, n);
+    out_.lambda = Eigen::Map<const Eigen::VectorXd>(lambda, m);
+    out_.objective = obj + qp_.c0;
+  }
+
+ private:
+  const FullSpaceQp& qp_;
+  IpoptQpResult& out_;
+};
+
+}  // namespace
+
+IpoptQpResult solve_with_ipopt(const FullSpaceQp& qp) {
+  IpoptQpResult result;
+  Ipopt::SmartPtr<Ipopt::TNLP> nlp = new DenseQpNlp(qp, result);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetNumericValue("tol", 1e-12);
+  app->Options()->SetNumericValue("constr_viol_tol", 1e-12);
+  app->Options()->SetNumericValue("dual_inf_tol", 1e-12);
+  app->Options()->SetNumericValue("compl_inf_tol", 1e-12);
+  app->Options()->SetNumericValue("bound_relax_factor", 0.0);  // exact bounds, for 1e-8 objectives
+  app->Options()->SetStringValue("hessian_constant", "yes");
+  app->Options()->SetStringValue("jac_c_constant", "yes");
+  app->Options()->SetStringValue("jac_d_constant", "yes");
+  app->Options()->SetStringValue("mehrotra_algorithm", "yes");
+  app->Options()->SetIntegerValue("max_iter", 500);
+  if (app->Initialize() != Ipopt::Solve_Succeeded) return result;
+  app->OptimizeTNLP(nlp);
+  return result;
+}
+
+}  // namespace ocpgen::qp::test

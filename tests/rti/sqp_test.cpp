@@ -1,0 +1,97 @@
+// Full SQP on the nonlinear pendulum: converges fast to a KKT point, and that point is checked
+// independently: the single-shooting cost of the plan is stationary (finite differences in the
+// controls) and the shooting nodes are continuous.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "ocpgen/rti.hpp"
+#include "pendulum.hpp"
+
+namespace {
+
+using ocpgen::Status;
+
+template <class M>
+double single_shooting_cost(const std::array<double, M::nx>& x0, std::vector<double> u) {
+  ocpgen::Erk4<M> integrator;
+  const auto p = M::default_parameters;
+  std::array<double, M::nx> x = x0, next{};
+  std::array<double, M::ny> r{}, w{};
+  std::array<double, M::ny * M::nx> Jx{};
+  std::array<double, M::ny * M::nu> Ju{};
+  M::stage_weights(p.data(), w.data());
+  double cost = 0.0;
+  for (int k = 0; k < M::N; ++k) {
+    M::stage_residual(x.data(), &u[k], p.data(), r.data(), Jx.data(), Ju.data());
+    for (int i = 0; i < M::ny; ++i) cost += 0.5 * w[i] * r[i] * r[i];
+    integrator.integrate(x.data(), &u[k], p.data(), next.data(), nullptr, nullptr);
+    x = next;
+  }
+  std::array<double, M::nyN> rN{}, wN{};
+  std::array<double, M::nyN * M::nx> JN{};
+  M::terminal_residual(x.data(), p.data(), rN.data(), JN.data());
+  M::terminal_weights(p.data(), wN.data());
+  for (int i = 0; i < M::nyN; ++i) cost += 0.5 * wN[i] * rN[i] * rN[i];
+  return cost;
+}
+
+TEST(RtiSqp, ConvergesFastToAStationaryPointOfTheNonlinearProblem) {
+  using M = test_models::Pendulum<ocpgen::IntegratorKind::explicit_rk4, 4, 2>;
+  auto solver = std::make_unique<ocpgen::RtiSolver<M>>();
+  const std::array<double, 2> x0{0.25, 0.0};  // far enough to be nonlinear, no bound active
+  solver->options().sqp_tolerance = 1e-9;
+  // One iteration per call, to watch the KKT residual of every iterate.
+  solver->options().sqp_max_iterations = 1;
+  std::vector<double> kkt;
+  for (int it = 0; it < 25; ++it) {
+    const Status s = solver->sqp(x0);
+    kkt.push_back(solver->stats().kkt_residual);
+    if (s == Status::success) break;
+    ASSERT_EQ(s, Status::max_iterations) << "iteration " << it;
+  }
+  ASSERT_LT(kkt.back(), 1e-9);
+  EXPECT_LE(kkt.size(), 12u);
+  // Fast local convergence: the last steps contract the residual by a large factor.
+  ASSERT_GE(kkt.size(), 3u);
+  EXPECT_LT(kkt[kkt.size() - 1] / kkt[kkt.size() - 2], 0.1);
+  EXPECT_LT(kkt[kkt.size() - 2] / kkt[kkt.size() - 3], 0.3);
+
+  for (int k = 0; k < M::N; ++k) {
+    EXPECT_LT(std::abs(solver->control(k)[0]), 8.0 - 1e-3);  // bounds inactive: unconstrained
+    EXPECT_LT(solver->constraint_values(k)[0], 9.0);
+  }
+  std::vector<double> u(M::N);
+  for (int k = 0; k < M::N; ++k) u[k] = solver->control(k)[0];
+  const double delta = 1e-6;
+  double worst = 0.0;
+  for (int k = 0; k < M::N; ++k) {
+    auto up = u, um = u;
+    up[k] += delta;
+    um[k] -= delta;
+    const double g = (single_shooting_cost<M>(x0, up) - single_shooting_cost<M>(x0, um)) / (2 * delta);
+    worst = std::max(worst, std::abs(g));
+  }
+  EXPECT_LT(worst, 1e-6);
+  // And the plan is not the trivial one.
+  EXPECT_GT(std::abs(u[0]), 1.0);
+}
+
+TEST(RtiSqp, ConvergesWithActiveBoundsAndSoftConstraintsUsingRadau) {
+  using M = test_models::Pendulum<ocpgen::IntegratorKind::radau_iia, 2, 2, 2>;
+  auto solver = std::make_unique<ocpgen::RtiSolver<M>>();
+  for (int k = 0; k <= M::N; ++k) solver->parameters(k)[1] = 6.0;  // tighter |u| <= 6
+  const std::array<double, 2> x0{0.5, 0.3};
+  solver->options().sqp_tolerance = 1e-8;
+  solver->options().sqp_max_iterations = 40;
+  ASSERT_EQ(solver->sqp(x0), Status::success) << "kkt " << solver->stats().kkt_residual;
+  EXPECT_LT(solver->stats().kkt_residual, 1e-8);
+  EXPECT_NEAR(solver->control(0)[0], -6.0, 1e-6);  // the bound is active at the start
+  EXPECT_LT(std::abs(solver->state(M::N)[0]), 0.5);  // 1 s horizon, saturated: partly back
+}
+
+}  // namespace

@@ -1,0 +1,67 @@
+// The flight_sim program end to end on a shortened run, and the figures from its output.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string program = std::string(OCPGEN_BINARY_DIR) + "/examples/flight/flight_sim";
+const std::string scenarios = std::string(OCPGEN_SOURCE_DIR) + "/examples/scenarios";
+
+std::string read(const fs::path& file) {
+  std::ifstream in(file);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+int run(const std::string& arguments) {
+  const int status = std::system((program + " " + arguments + " > /dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+fs::path fresh_folder(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("flight_sim_cli_test_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+TEST(FlightSimCli, WritesTheTimeSeriesAndTheSummary) {
+  const fs::path out = fresh_folder("run");
+  ASSERT_EQ(run("--scenario aileron-failure --duration 1 --substeps 4 --scenarios-dir " +
+                scenarios + " --out " + out.string()),
+            0);
+  const std::string csv = read(out / "aileron-failure" / "time_series.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 4 + 1);  // header, samples, end
+  EXPECT_EQ(csv.rfind("t,step,sampling_instant,p_x", 0), 0u);
+  const std::string json = read(out / "summary.json");
+  EXPECT_NE(json.find("\"aileron-failure\": {"), std::string::npos);
+  EXPECT_NE(json.find("\"time_flown_s\": 1,"), std::string::npos);
+  EXPECT_NE(read(out / "summary.md").find("| `aileron-failure` | hold-trim |"), std::string::npos);
+  EXPECT_NE(read(out / "aileron-failure" / "run.json").find("\"surface\": \"aileron\""),
+            std::string::npos);
+
+  if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3 for the figures";
+  const std::string plot = "/usr/bin/python3 " + std::string(OCPGEN_SOURCE_DIR) +
+                           "/scripts/plot_scenario.py " + (out / "aileron-failure").string() +
+                           " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(plot.c_str()), 0);
+  for (const char* figure : {"trajectory", "envelope", "actuator"})
+    for (const char* ext : {".png", ".svg"})
+      EXPECT_GT(fs::file_size(out / "aileron-failure" / (std::string(figure) + ext)), 1000u)
+          << figure << ext;
+}
+
+TEST(FlightSimCli, UsageAndScenarioErrorsExitWith2) {
+  const fs::path out = fresh_folder("errors");
+  EXPECT_EQ(run("--no-such-option"), 2);
+  EXPECT_EQ(run("--controller magic --scenarios-dir " + scenarios), 2);
+  EXPECT_EQ(run("--scenario missing --scenarios-dir " + scenarios + " --out " + out.string()), 2);
+}
+
+}  // namespace
