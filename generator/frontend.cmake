@@ -7,6 +7,7 @@ set(OCPGEN_FRONTEND_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/model/values.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/model/lower.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/model/lower_statements.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/model/lower_constraints.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/model/load.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ocp/dependence.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ocp/summary.cpp)

@@ -103,8 +103,8 @@ def plot_limits(ax, t, series, name):
 
 def plot_envelope(run_dir, series, run):
     t = series["t"]
-    panels = (("CL", "CL [-]", 1.0), ("e3F", "e3'F [kN]", 1e-3), ("TR", "roll torque TR [kN m]", 1e-3),
-              ("airspeed", "|V| [m/s]", 1.0))
+    panels = (("CL", "CL [-]", 1.0), ("e3F", "e3'F [kN]", 1e-3),
+              ("TR", "roll torque TR [kN m]", 1e-3), ("airspeed", "|V| [m/s]", 1.0))
     fig, axes = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
     for ax, (name, label, scale) in zip(axes, panels):
         ax.plot(t, scale * series[name], color="tab:blue")
@@ -112,7 +112,8 @@ def plot_envelope(run_dir, series, run):
         plot_limits(ax, t, scaled, name)
         ax.set_ylabel(label)
         ax.grid(True, alpha=0.3)
-    axes[0].set_title(f"{run['scenario']}: flight envelope (physical limits solid, backed-off dashed)")
+    axes[0].set_title(f"{run['scenario']}: flight envelope "
+                      "(physical limits solid, backed-off dashed)")
     axes[-1].set_xlabel("t [s]")
     save(fig, run_dir, "envelope")
 
@@ -153,7 +154,8 @@ def main(argv):
         plot_envelope(run_dir, series, run)
         if run["failure"]:
             plot_actuator(run_dir, series, run)
-        print(f"figures: {run_dir}/{{trajectory,envelope{',actuator' if run['failure'] else ''}}}.png")
+        names = ["trajectory", "envelope"] + (["actuator"] if run["failure"] else [])
+        print(f"figures: {', '.join(str(run_dir / (n + '.png')) for n in names)} (and .svg)")
 
 
 if __name__ == "__main__":

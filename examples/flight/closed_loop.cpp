@@ -1,6 +1,8 @@
 #include "closed_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "runtime_data.hpp"
 #include "schedules.hpp"
@@ -29,7 +31,7 @@ RunRecord simulate(const Scenario& scenario, Controller& controller,
   run.trim = wings_level_trim(scenario.airspeed);
 
   const double duration = options.duration.value_or(scenario.duration);
-  const int steps = static_cast<int>(std::lround(duration / sampling));
+  const int steps = std::max(1, static_cast<int>(std::lround(duration / sampling)));
   const double h = sampling / options.substeps;
 
   const auto sample = [&](double t, const State& x, const Control& u) {
@@ -44,11 +46,16 @@ RunRecord simulate(const Scenario& scenario, Controller& controller,
     data.observe(t, x);
     const Horizon horizon = data.horizon(t);
     const ControlResult result = controller.control(t, x, horizon);
-    run.steps.push_back({t, x, result, horizon[0].du_max});
+    run.steps.push_back({t, x, result});
     for (int j = 0; j < options.substeps; ++j) {
       const double tj = t + j * h;
       sample(tj, x, result.u);
-      x = plant.advance(x, result.u, tj, h, bound);
+      try {
+        x = plant.advance(x, result.u, tj, h, bound);
+      } catch (const std::runtime_error&) {  // odeint gave up: the step size collapsed
+        run.diverged = true;
+        return run;
+      }
     }
     if (options.progress) options.progress(t + sampling, duration);
     // A diverged plant ends the run; the record up to here is still written and summarised.
@@ -57,7 +64,7 @@ RunRecord simulate(const Scenario& scenario, Controller& controller,
       return run;
     }
   }
-  sample(steps * sampling, x, run.steps.empty() ? Control{} : run.steps.back().result.u);
+  sample(steps * sampling, x, run.steps.back().result.u);
   return run;
 }
 

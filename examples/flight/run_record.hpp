@@ -14,7 +14,6 @@ struct StepRecord {
   double t;
   State x;               // measured state handed to the controller
   ControlResult result;  // what the controller returned
-  Vec3 du_max;           // the rate bound the controller was given for node 0
 };
 
 struct PlantSample {

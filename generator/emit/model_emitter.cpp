@@ -77,6 +77,29 @@ std::string ints(const std::vector<int>& v) {
   return join(s);
 }
 
+// The pattern of df/dx in row order, for the row-by-row product in ode_forward: row r holds entries
+// row_start[r] .. row_start[r+1]-1, each with its column and its position among the compressed-column
+// nonzeros.
+std::string emit_row_order(const std::string& name, const ad::Sparsity& pattern, const std::string& indent) {
+  std::vector<int> row_start, col, entry;
+  for (int r = 0; r < pattern.rows; ++r) {
+    row_start.push_back(static_cast<int>(col.size()));
+    for (int c = 0; c < pattern.cols; ++c) {
+      const int k = pattern.find(r, c);
+      if (k >= 0) {
+        col.push_back(c);
+        entry.push_back(k);
+      }
+    }
+  }
+  row_start.push_back(static_cast<int>(col.size()));
+  return fmt::format("{0}// {1} by rows: columns and compressed-column positions of row r's entries\n"
+                     "{0}static constexpr std::array<int, {2}> {1}_row_start = {{{3}}};\n"
+                     "{0}static constexpr std::array<int, {4}> {1}_row_col = {{{5}}};\n"
+                     "{0}static constexpr std::array<int, {4}> {1}_row_entry = {{{6}}};\n",
+                     indent, name, row_start.size(), ints(row_start), col.size(), ints(col), ints(entry));
+}
+
 }  // namespace
 
 std::vector<GeneratedFile> emit_model(const ocp::Problem& problem) {
@@ -84,15 +107,9 @@ std::vector<GeneratedFile> emit_model(const ocp::Problem& problem) {
   const int nx = static_cast<int>(problem.x.size()), nu = static_cast<int>(problem.u.size());
   const FunctionBuilder b(problem);
 
-  // Sensitivity seeds S = [Sx Su], nx x (nx + nu), as variables of the problem's graph.
-  const Matrix S = Matrix::variables(*problem.graph, "S", nx, nx + nu);
   const ad::SparseMatrix Jx = ad::jacobian(problem.ode, problem.x);
   const ad::SparseMatrix Ju = ad::jacobian(problem.ode, problem.u);
-  // dS = [fx Sx, fx Su + fu] (variational equations), over structural nonzeros of fx and fu only.
-  Matrix dS = ad::multiply(Jx, S);
   const Matrix fu = Ju.to_dense();
-  for (int j = 0; j < nu; ++j)
-    for (int i = 0; i < nx; ++i) dS(i, nx + j) = dS(i, nx + j) + fu(i, j);
 
   std::vector<std::string> bodies;
   bodies.push_back(b.emit("ode", "f(x, u, p) = dx/dt", {b.x(), b.u(), b.p()}, {{"f", problem.ode, "f, nx"}}));
@@ -100,9 +117,12 @@ std::vector<GeneratedFile> emit_model(const ocp::Problem& problem) {
                           {{"f", problem.ode, "f, nx"},
                            dense_output("Jx", Jx.to_dense(), fmt::format("df/dx, {} x {}, column-major", nx, nx)),
                            dense_output("Ju", fu, fmt::format("df/du, {} x {}, column-major", nx, nu))}));
-  bodies.push_back(b.emit("ode_forward", "f and the variational right-hand side dS = [fx Sx, fx Su + fu]",
-                          {b.x(), b.u(), b.p(), {"S", S.entries()}},
-                          {{"f", problem.ode, "f, nx"}, dense_output("dS", dS, fmt::format("dS, {} x {}, column-major", nx, nx + nu))}));
+  // ode_forward (in the template) multiplies these nonzeros into the sensitivities.
+  bodies.push_back(b.emit("ode_jacobian_nonzeros", "f and the structural nonzeros of df/dx and df/du, in pattern order",
+                          {b.x(), b.u(), b.p()},
+                          {{"f", problem.ode, "f, nx"},
+                           nonzeros_output("jx", Jx, fmt::format("df/dx, {} nonzeros", Jx.pattern.nnz())),
+                           nonzeros_output("ju", Ju, fmt::format("df/du, {} nonzeros", Ju.pattern.nnz()))}));
   bodies.push_back(b.emit("stage_residual", "stage least-squares residual and its Jacobians", {b.x(), b.u(), b.p()},
                           b.with_jacobians("r", problem.stage_cost.residual, true, "r, ny")));
   bodies.push_back(b.emit("stage_weights", "stage weights w(p)", {b.p()}, {{"w", problem.stage_cost.weight, "w, ny"}}));
@@ -172,7 +192,8 @@ std::vector<GeneratedFile> emit_model(const ocp::Problem& problem) {
   data.set("newton_iterations", std::to_string(problem.discretization.newton_iterations));
   data.set("index_sets", list_of(index_items));
   data.set("default_parameters", join(defaults));
-  data.set("sparsity", emit_sparsity("ode_jacobian_x", Jx.pattern, "  ") + emit_sparsity("ode_jacobian_u", Ju.pattern, "  "));
+  data.set("sparsity", emit_sparsity("ode_jacobian_x", Jx.pattern, "  ") + emit_row_order("ode_jacobian_x", Jx.pattern, "  ") +
+                          emit_sparsity("ode_jacobian_u", Ju.pattern, "  "));
   data.set("functions", list_of(function_items));
   return {{problem.name + "_model.hpp", render_template("model.hpp", data)}};
 }

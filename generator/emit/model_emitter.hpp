@@ -1,8 +1,7 @@
 #pragma once
 // The generated model header `<name>_model.hpp`: `namespace <name> { struct Model; }` satisfying
 // ocpgen::OcpModel (runtime/include/ocpgen/model.hpp), from templates/model.hpp.mustache with
-// function bodies from the C++ function emitter. Adds the sensitivity seeds of `ode_forward` (nx x
-// (nx+nu) variables "S[i,j]") and the derivative nodes to the problem's graph.
+// function bodies from the C++ function emitter. Adds the derivative nodes to the problem's graph.
 #include <vector>
 
 #include "emit/generated_file.hpp"

@@ -32,7 +32,7 @@ template <Dims dm>
 int make_weakly_active(OcpQp<dm>& qp, const IpoptQpResult& ref) {
   using L = FullSpaceLayout<dm>;
   int moved = 0;
-  for (int k = 1; k <= dm.N; ++k)
+  for (int k = 1; k <= dm.N; ++k) {
     for (int i = 0; i < dm.nbx; ++i) {
       const int j = L::x(k) + qp.idxbx[k](i);
       const double v = ref.z(j);
@@ -41,6 +41,7 @@ int make_weakly_active(OcpQp<dm>& qp, const IpoptQpResult& ref) {
       (v - qp.lbx[k](i) < qp.ubx[k](i) - v ? qp.lbx[k](i) : qp.ubx[k](i)) = v;
       ++moved;
     }
+  }
   return moved;
 }
 

@@ -87,7 +87,8 @@ KktViolation kkt_violation(const OcpQp<dm>& qp, const OcpQpSolution<dm>& s) {
       detail::check_row(v, s.u[k](j), qp.lbu[k](i), qp.ubu[k](i), 0, 0, s.lam_lbu[k](i),
                         s.lam_ubu[k](i));
     }
-    const Eigen::VectorXd c = qp.C[k] * s.x[k] + qp.D[k] * s.u[k];
+    Eigen::VectorXd c = qp.C[k] * s.x[k];
+    c += qp.D[k] * s.u[k];
     detail::check_general_rows(v, c, qp.lg[k], qp.ug[k], qp.idxs[k], s.sl[k], s.su[k], s.lam_lg[k],
                                s.lam_ug[k], s.lam_sl[k], s.lam_su[k], qp.Zl[k], qp.Zu[k], qp.zl[k],
                                qp.zu[k], qp.C[k], gx);
@@ -102,7 +103,7 @@ KktViolation kkt_violation(const OcpQp<dm>& qp, const OcpQpSolution<dm>& s) {
     detail::check_row(v, s.x[dm.N](j), qp.lbx[dm.N](i), qp.ubx[dm.N](i), 0, 0, s.lam_lbx[dm.N](i),
                       s.lam_ubx[dm.N](i));
   }
-  const Eigen::VectorXd c = qp.CN * s.x[dm.N];
+  const Eigen::VectorXd c = Eigen::MatrixXd(qp.CN) * Eigen::VectorXd(s.x[dm.N]);
   detail::check_general_rows(v, c, qp.lgN, qp.ugN, qp.idxsN, s.slN, s.suN, s.lam_lgN, s.lam_ugN,
                              s.lam_slN, s.lam_suN, qp.ZlN, qp.ZuN, qp.zlN, qp.zuN, qp.CN, gx);
   v.stationarity = std::max(v.stationarity, detail::max_abs(gx));

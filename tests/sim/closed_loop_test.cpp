@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 
 #include "attitude_reference.hpp"
@@ -68,6 +69,31 @@ TEST(ClosedLoop, GivesTheControllerTheMeasuredStateAndTheHorizonAtItsTimes) {
   EXPECT_EQ(c.states[0], wings_level_trim(50.0).state);
   EXPECT_EQ(c.states[1], run.samples[2].x);  // the plant's state after one sampling period
   EXPECT_EQ(summarize(s, run).nonzero_status, 2);
+}
+
+}  // namespace
+}  // namespace flight
+
+namespace flight {
+namespace {
+
+class NanController final : public Controller {
+ public:
+  std::string name() const override { return "nan"; }
+  ControlResult control(double t, const State& x, const Horizon&) override {
+    ControlResult r;
+    r.u = {t >= 1.0 ? std::nan("") : 0.0, 0.0, 0.0, x[idx::u4]};
+    return r;
+  }
+};
+
+TEST(ClosedLoop, ADivergedPlantEndsTheRunAndFailsIt) {
+  const Scenario s = load("uturn");
+  NanController c;
+  const RunRecord run = simulate(s, c);
+  EXPECT_TRUE(run.diverged);
+  EXPECT_EQ(run.steps.size(), 3u);  // the NaN command at t = 1 s was the last
+  EXPECT_FALSE(summarize(s, run).passed);
 }
 
 }  // namespace

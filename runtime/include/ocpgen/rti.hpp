@@ -101,6 +101,9 @@ class RtiSolver {
   std::array<double, nhN> hN_{};
   bool prepared_ = false;  // qp_ holds the linearisation at the current iterate
   Status preparation_status_ = Status::success;
+  // After a failure the collocation warm starts may hold finite garbage (the solution of a bad
+  // parameter set): the next preparation() starts every integrator cold.
+  bool cold_start_ = false;
 
   Integrator<M> integrator_;
   std::array<typename Integrator<M>::WarmStart, N> warm_;

@@ -103,8 +103,13 @@ Status RtiSolver<M>::preparation() noexcept {
                         (k == N || all_finite(u_[k].data(), nu));
     if (!finite) s = Status::nonfinite_input;
   }
-  if (s == Status::success) s = linearise();
-  // A failed integration drops its warm start; the others stay valid for the next call.
+  if (s == Status::success) {
+    if (cold_start_) {
+      for (auto& w : warm_) w.reset();
+      cold_start_ = false;
+    }
+    s = linearise();
+  }
   prepared_ = s == Status::success;
   preparation_status_ = s;
   stats_.preparation_time = elapsed_since(start);
@@ -207,7 +212,10 @@ double RtiSolver<M>::elapsed_since(double start) const noexcept {
 template <OcpModel M>
 Status RtiSolver<M>::finish(Status s) noexcept {
   stats_.status = s;
-  if (s != Status::success) ++stats_.failures;
+  if (s != Status::success) {
+    ++stats_.failures;
+    cold_start_ = cold_start_ || s != Status::max_iterations;
+  }
   return s;
 }
 
