@@ -18,6 +18,6 @@ target_include_directories(flight_sim_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flight_sim_lib PUBLIC Eigen3::Eigen Boost::boost fmt::fmt)
 ocpgen_warnings(flight_sim_lib)
 
-add_executable(flight_sim main.cpp)
-target_link_libraries(flight_sim PRIVATE flight_sim_lib CLI11::CLI11)
+add_executable(flight_sim main.cpp nmpc_controller.cpp)
+target_link_libraries(flight_sim PRIVATE flight_sim_lib aircraft_solver CLI11::CLI11)
 ocpgen_warnings(flight_sim)

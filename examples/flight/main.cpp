@@ -8,11 +8,13 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "closed_loop.hpp"
 #include "hold_trim_controller.hpp"
+#include "nmpc_controller.hpp"
 #include "scenario_file.hpp"
 #include "summary_report.hpp"
 #include "time_series_csv.hpp"
@@ -21,7 +23,7 @@ namespace {
 
 const std::vector<std::string> paper_scenarios{"uturn", "flip", "aileron-failure", "obstacles"};
 
-const std::vector<std::string> controllers{"hold-trim"};
+const std::vector<std::string> controllers{"nmpc", "hold-trim"};
 
 }  // namespace
 
@@ -30,7 +32,7 @@ int main(int argc, char** argv) {
   std::string scenario = "all";
   std::filesystem::path scenarios_dir = "examples/scenarios";
   std::filesystem::path out_dir = "out";
-  std::string controller_name = "hold-trim";
+  std::string controller_name = "nmpc";
   std::optional<double> duration;
   int substeps = 10;
   double rel_tol = 1e-10;
@@ -40,7 +42,7 @@ int main(int argc, char** argv) {
   app.add_option("--scenarios-dir", scenarios_dir, "folder of the .scn files")
       ->check(CLI::ExistingDirectory);
   app.add_option("--out", out_dir, "output folder (created)");
-  app.add_option("--controller", controller_name, "hold-trim (holds the initial trim controls)")
+  app.add_option("--controller", controller_name, "nmpc (the generated aircraft solver) or hold-trim (holds the initial trim controls)")
       ->check(CLI::IsMember(controllers));
   app.add_option("--duration", duration, "fly this many seconds instead of the scenario's")
       ->check(CLI::PositiveNumber);
@@ -61,7 +63,10 @@ int main(int argc, char** argv) {
     std::vector<flight::ScenarioSummary> summaries;
     for (std::size_t n = 0; n < names.size(); ++n) {
       const flight::Scenario sc = flight::load_scenario(scenarios_dir / (names[n] + ".scn"));
-      flight::HoldTrimController controller(flight::wings_level_trim(sc.airspeed).control);
+      std::unique_ptr<flight::Controller> controller =
+          controller_name == "nmpc"
+              ? flight::make_nmpc_controller()
+              : std::make_unique<flight::HoldTrimController>(flight::wings_level_trim(sc.airspeed).control);
       flight::SimulationOptions options;
       options.plant.rel_tol = options.plant.abs_tol = rel_tol;
       options.substeps = substeps;
@@ -79,7 +84,7 @@ int main(int argc, char** argv) {
                        sc.name.c_str(), t, total);
         }
       };
-      const flight::RunRecord run = flight::simulate(sc, controller, options);
+      const flight::RunRecord run = flight::simulate(sc, *controller, options);
       if (terminal) std::fprintf(stderr, "\n");
       const std::filesystem::path run_dir = out_dir / sc.name;
       std::filesystem::create_directories(run_dir);

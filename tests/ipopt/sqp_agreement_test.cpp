@@ -8,7 +8,6 @@
 #include <array>
 #include <cmath>
 #include <memory>
-
 #include <ocpgen/rti.hpp>
 #include <ocpgen_reference/solve.hpp>
 

@@ -1,0 +1,4 @@
+add_executable(bench_rti rti_bench.cpp)
+target_link_libraries(bench_rti PRIVATE ocpgen::runtime benchmark::benchmark)
+target_include_directories(bench_rti PRIVATE ${PROJECT_SOURCE_DIR}/tests/integrators/models)
+ocpgen_warnings(bench_rti)
