@@ -20,8 +20,7 @@ struct EnvelopePoint {
 // Seven states from slow wings-level trim to a rolling, deflected state at VNE (63 m/s).
 std::vector<EnvelopePoint> flight_envelope();
 
-// Erel of the spec ("A known trap" precedes it): the worst of the groups, each scaled as the spec
-// says: position by the distance flown over the interval, velocity by |v|, attitude entries and
+// Erel of the spec's integrator table: the worst of the groups, each scaled as the spec says: position by the distance flown over the interval, velocity by |v|, attitude entries and
 // omega absolute, surface deflections by their range (30 deg) and thrust by its range (1).
 double interval_error(const std::array<double, nx>& x0, const std::array<double, nx>& reference,
                       const std::array<double, nx>& x_next);

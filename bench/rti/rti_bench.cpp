@@ -27,19 +27,19 @@ void BM_RtiPhase(benchmark::State& state) {
   std::array<double, 1> u{};
   long qp_iterations = 0, calls = 0;
   for (auto _ : state) {
-    if (phase == Phase::feedback) {
+    if (phase == Phase::preparation) {
+      benchmark::DoNotOptimize(solver->preparation());
+      state.PauseTiming();
+      solver->feedback(x, u);
+    } else {
       state.PauseTiming();
       solver->preparation();
       state.ResumeTiming();
       benchmark::DoNotOptimize(solver->feedback(x, u));
+      state.PauseTiming();
       qp_iterations += solver->stats().qp_iterations;
       ++calls;
-    } else {
-      benchmark::DoNotOptimize(solver->preparation());
-      state.PauseTiming();
-      solver->feedback(x, u);
     }
-    if (phase == Phase::feedback) state.PauseTiming();
     plant.integrate(x.data(), u.data(), M::default_parameters.data(), x.data(), nullptr, nullptr);
     solver->shift();
     if (x[0] * x[0] + x[1] * x[1] < 1e-6) x = {0.4, 0.0};  // keep the problem non-trivial
@@ -65,11 +65,14 @@ void BM_IntegratorWithSensitivities(benchmark::State& state) {
 
 BENCHMARK_TEMPLATE(BM_RtiPhase, Rk4, Phase::preparation)->Name("preparation/pendulum_rk4_2steps");
 BENCHMARK_TEMPLATE(BM_RtiPhase, Rk4, Phase::feedback)->Name("feedback/pendulum_rk4_2steps");
-BENCHMARK_TEMPLATE(BM_RtiPhase, Radau2, Phase::preparation)->Name("preparation/pendulum_radau2_2steps");
+BENCHMARK_TEMPLATE(BM_RtiPhase, Radau2, Phase::preparation)
+    ->Name("preparation/pendulum_radau2_2steps");
 BENCHMARK_TEMPLATE(BM_RtiPhase, Radau2, Phase::feedback)->Name("feedback/pendulum_radau2_2steps");
-BENCHMARK_TEMPLATE(BM_RtiPhase, Gauss2, Phase::preparation)->Name("preparation/pendulum_gauss2_2steps");
+BENCHMARK_TEMPLATE(BM_RtiPhase, Gauss2, Phase::preparation)
+    ->Name("preparation/pendulum_gauss2_2steps");
 BENCHMARK_TEMPLATE(BM_IntegratorWithSensitivities, Rk4)->Name("integrate/pendulum_rk4_2steps");
-BENCHMARK_TEMPLATE(BM_IntegratorWithSensitivities, Radau2)->Name("integrate/pendulum_radau2_2steps");
+BENCHMARK_TEMPLATE(BM_IntegratorWithSensitivities, Radau2)
+    ->Name("integrate/pendulum_radau2_2steps");
 
 }  // namespace
 

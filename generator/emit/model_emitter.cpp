@@ -77,27 +77,25 @@ std::string ints(const std::vector<int>& v) {
   return join(s);
 }
 
-// The pattern of df/dx in row order, for the row-by-row product in ode_forward: row r holds entries
-// row_start[r] .. row_start[r+1]-1, each with its column and its position among the compressed-column
-// nonzeros.
-std::string emit_row_order(const std::string& name, const ad::Sparsity& pattern, const std::string& indent) {
-  std::vector<int> row_start, col, entry;
-  for (int r = 0; r < pattern.rows; ++r) {
-    row_start.push_back(static_cast<int>(col.size()));
-    for (int c = 0; c < pattern.cols; ++c) {
-      const int k = pattern.find(r, c);
-      if (k >= 0) {
-        col.push_back(c);
-        entry.push_back(k);
-      }
+// The product rows of ode_forward: row r of dS^T = sum over the nonzeros fx(r, c) of fx(r, c) times
+// row c of S^T, one loop over the nx+nu contiguous columns per row (vectorisable, the sum kept in
+// registers). A constant nonzero is written as its literal, so the compiler folds products by 1.
+std::string emit_forward_rows(const ad::SparseMatrix& Jx, const std::string& indent) {
+  std::string out;
+  for (int r = 0; r < Jx.pattern.rows; ++r) {
+    std::vector<std::string> terms;
+    for (int c = 0; c < Jx.pattern.cols; ++c) {
+      const int k = Jx.pattern.find(r, c);
+      if (k < 0) continue;
+      const Expr v = Jx.values[static_cast<std::size_t>(k)];
+      const std::string factor = v.is_constant() ? cpp_number(v.constant_value()) : fmt::format("jx[{}]", k);
+      terms.push_back(fmt::format("{} * St[{} * nw + j]", factor, c));
     }
+    std::string sum;
+    for (std::size_t t = 0; t < terms.size(); ++t) sum += (t ? " + " : "") + terms[t];
+    out += fmt::format("{0}for (int j = 0; j < nw; ++j) dSt[{1} * nw + j] = {2};\n", indent, r, terms.empty() ? "0.0" : sum);
   }
-  row_start.push_back(static_cast<int>(col.size()));
-  return fmt::format("{0}// {1} by rows: columns and compressed-column positions of row r's entries\n"
-                     "{0}static constexpr std::array<int, {2}> {1}_row_start = {{{3}}};\n"
-                     "{0}static constexpr std::array<int, {4}> {1}_row_col = {{{5}}};\n"
-                     "{0}static constexpr std::array<int, {4}> {1}_row_entry = {{{6}}};\n",
-                     indent, name, row_start.size(), ints(row_start), col.size(), ints(col), ints(entry));
+  return out;
 }
 
 }  // namespace
@@ -192,8 +190,8 @@ std::vector<GeneratedFile> emit_model(const ocp::Problem& problem) {
   data.set("newton_iterations", std::to_string(problem.discretization.newton_iterations));
   data.set("index_sets", list_of(index_items));
   data.set("default_parameters", join(defaults));
-  data.set("sparsity", emit_sparsity("ode_jacobian_x", Jx.pattern, "  ") + emit_row_order("ode_jacobian_x", Jx.pattern, "  ") +
-                          emit_sparsity("ode_jacobian_u", Ju.pattern, "  "));
+  data.set("sparsity", emit_sparsity("ode_jacobian_x", Jx.pattern, "  ") + emit_sparsity("ode_jacobian_u", Ju.pattern, "  "));
+  data.set("forward_rows", emit_forward_rows(Jx, "    "));
   data.set("functions", list_of(function_items));
   return {{problem.name + "_model.hpp", render_template("model.hpp", data)}};
 }

@@ -28,8 +28,9 @@ void expect_sensitivities_match_finite_differences() {
   // Two calls: the second is warm-started at the first's stages, as in RTI.
   ASSERT_EQ(integrator->integrate(x.data(), u.data(), p.data(), x_next.data(), nullptr, nullptr),
             Status::success);
-  ASSERT_EQ(integrator->integrate(x.data(), u.data(), p.data(), x_next.data(), Sx.data(), Su.data()),
-            Status::success);
+  ASSERT_EQ(
+      integrator->integrate(x.data(), u.data(), p.data(), x_next.data(), Sx.data(), Su.data()),
+      Status::success);
 
   const double delta = 1e-6;
   double worst = 0.0, scale = 0.0;
@@ -63,19 +64,26 @@ void expect_sensitivities_match_finite_differences() {
 }
 
 TEST(IntegratorSensitivity, Erk4MatchesFiniteDifferences) {
-  expect_sensitivities_match_finite_differences<test_models::Pendulum<IntegratorKind::explicit_rk4, 4, 3>>();
+  expect_sensitivities_match_finite_differences<
+      test_models::Pendulum<IntegratorKind::explicit_rk4, 4, 3>>();
 }
 
 TEST(IntegratorSensitivity, RadauMatchesFiniteDifferencesForEveryStageCount) {
-  expect_sensitivities_match_finite_differences<test_models::Pendulum<IntegratorKind::radau_iia, 1, 2, 2>>();
-  expect_sensitivities_match_finite_differences<test_models::Pendulum<IntegratorKind::radau_iia, 2, 2, 2>>();
-  expect_sensitivities_match_finite_differences<test_models::Pendulum<IntegratorKind::radau_iia, 3, 1, 3>>();
+  expect_sensitivities_match_finite_differences<
+      test_models::Pendulum<IntegratorKind::radau_iia, 1, 2, 2>>();
+  expect_sensitivities_match_finite_differences<
+      test_models::Pendulum<IntegratorKind::radau_iia, 2, 2, 2>>();
+  expect_sensitivities_match_finite_differences<
+      test_models::Pendulum<IntegratorKind::radau_iia, 3, 1, 3>>();
 }
 
 TEST(IntegratorSensitivity, GaussLegendreMatchesFiniteDifferencesForEveryStageCount) {
-  expect_sensitivities_match_finite_differences<test_models::Pendulum<IntegratorKind::gauss_legendre, 1, 2, 2>>();
-  expect_sensitivities_match_finite_differences<test_models::Pendulum<IntegratorKind::gauss_legendre, 2, 2, 2>>();
-  expect_sensitivities_match_finite_differences<test_models::Pendulum<IntegratorKind::gauss_legendre, 3, 1, 3>>();
+  expect_sensitivities_match_finite_differences<
+      test_models::Pendulum<IntegratorKind::gauss_legendre, 1, 2, 2>>();
+  expect_sensitivities_match_finite_differences<
+      test_models::Pendulum<IntegratorKind::gauss_legendre, 2, 2, 2>>();
+  expect_sensitivities_match_finite_differences<
+      test_models::Pendulum<IntegratorKind::gauss_legendre, 3, 1, 3>>();
 }
 
 TEST(IntegratorSensitivity, StateDoesNotDependOnWhetherSensitivitiesAreAsked) {
@@ -87,8 +95,10 @@ TEST(IntegratorSensitivity, StateDoesNotDependOnWhetherSensitivitiesAreAsked) {
   std::array<double, 2> xa{}, xb{};
   std::array<double, 4> Sx{};
   std::array<double, 2> Su{};
-  ASSERT_EQ(a.integrate(x.data(), u.data(), p.data(), xa.data(), nullptr, nullptr), Status::success);
-  ASSERT_EQ(b.integrate(x.data(), u.data(), p.data(), xb.data(), Sx.data(), Su.data()), Status::success);
+  ASSERT_EQ(a.integrate(x.data(), u.data(), p.data(), xa.data(), nullptr, nullptr),
+            Status::success);
+  ASSERT_EQ(b.integrate(x.data(), u.data(), p.data(), xb.data(), Sx.data(), Su.data()),
+            Status::success);
   EXPECT_EQ(xa, xb);
 }
 
@@ -101,10 +111,12 @@ TEST(IntegratorSensitivity, NonFiniteResultIsANumericalFailureAndTheNextCallReco
   std::array<double, 2> x_next{};
   std::array<double, 4> Sx{};
   std::array<double, 2> Su{};
-  EXPECT_EQ(integrator.integrate(bad.data(), u.data(), p.data(), x_next.data(), Sx.data(), Su.data()),
-            Status::numerical_failure);
-  EXPECT_EQ(integrator.integrate(good.data(), u.data(), p.data(), x_next.data(), Sx.data(), Su.data()),
-            Status::success);
+  EXPECT_EQ(
+      integrator.integrate(bad.data(), u.data(), p.data(), x_next.data(), Sx.data(), Su.data()),
+      Status::numerical_failure);
+  EXPECT_EQ(
+      integrator.integrate(good.data(), u.data(), p.data(), x_next.data(), Sx.data(), Su.data()),
+      Status::success);
   EXPECT_TRUE(std::isfinite(x_next[0]) && std::isfinite(x_next[1]));
 
   using E = test_models::Pendulum<IntegratorKind::explicit_rk4, 4, 2>;

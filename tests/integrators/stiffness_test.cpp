@@ -34,7 +34,8 @@ void expect_fast_mode_amplitude(bool damped) {
   } else {
     EXPECT_GT(std::abs(x[1]), 0.9) << "stages " << stages;
   }
-  EXPECT_NEAR(x[0], std::exp(-test_models::StiffLinear<kind, stages>::dt), stages == 1 ? 0.1 : 2e-3);
+  EXPECT_NEAR(x[0], std::exp(-test_models::StiffLinear<kind, stages>::dt),
+              stages == 1 ? 0.1 : 2e-3);
 }
 
 TEST(IntegratorStiffness, RadauIIADampsTheFastModeInOneStep) {

@@ -67,7 +67,9 @@ void expect_matches_ipopt(const OcpQp<dm>& qp, const OcpQpSolution<dm>& sol,
                        std::abs(sol.lam_ug[k](i) - ref.lambda(L::upper_row(k) + i))});
   }
   EXPECT_LE(primal, 1e-6);
-  if (unique_duals) EXPECT_LE(dual, 1e-5);
+  if (unique_duals) {
+    EXPECT_LE(dual, 1e-5);
+  }
 }
 
 template <Dims dm>

@@ -60,7 +60,7 @@ void check_general_rows(KktViolation& v, const Eigen::VectorXd& c, const Lg& lg,
   }
   for (int i = 0; i < c.size(); ++i)
     check_row(v, c(i), lg(i), ug(i), row_sl(i), row_su(i), lam_l(i), lam_u(i));
-  grad += C.transpose() * (lam_u - lam_l);
+  grad += Eigen::MatrixXd(C).transpose() * Eigen::VectorXd(lam_u - lam_l);
 }
 }  // namespace detail
 
@@ -87,12 +87,12 @@ KktViolation kkt_violation(const OcpQp<dm>& qp, const OcpQpSolution<dm>& s) {
       detail::check_row(v, s.u[k](j), qp.lbu[k](i), qp.ubu[k](i), 0, 0, s.lam_lbu[k](i),
                         s.lam_ubu[k](i));
     }
-    Eigen::VectorXd c = qp.C[k] * s.x[k];
-    c += qp.D[k] * s.u[k];
+    const Eigen::VectorXd c = Eigen::MatrixXd(qp.C[k]) * Eigen::VectorXd(s.x[k]) +
+                              Eigen::MatrixXd(qp.D[k]) * Eigen::VectorXd(s.u[k]);
     detail::check_general_rows(v, c, qp.lg[k], qp.ug[k], qp.idxs[k], s.sl[k], s.su[k], s.lam_lg[k],
                                s.lam_ug[k], s.lam_sl[k], s.lam_su[k], qp.Zl[k], qp.Zu[k], qp.zl[k],
                                qp.zu[k], qp.C[k], gx);
-    gu += qp.D[k].transpose() * (s.lam_ug[k] - s.lam_lg[k]);
+    gu += Eigen::MatrixXd(qp.D[k]).transpose() * Eigen::VectorXd(s.lam_ug[k] - s.lam_lg[k]);
     v.stationarity = std::max(v.stationarity, detail::max_abs(gu));
     if (k > 0) v.stationarity = std::max(v.stationarity, detail::max_abs(gx));
   }

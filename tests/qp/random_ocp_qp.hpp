@@ -55,11 +55,11 @@ class RandomOcpQp {
       boxes(qp.idxbu[k], qp.lbu[k], qp.ubu[k], u[k], shape);
       qp.C[k] = normal<dm.ng, dm.nx>();
       qp.D[k] = normal<dm.ng, dm.nu>();
-      rows(qp.lg[k], qp.ug[k], qp.C[k] * x[k] + qp.D[k] * u[k], shape);
+      rows(qp.lg[k], qp.ug[k], Eigen::MatrixXd(qp.C[k]) * Eigen::VectorXd(x[k]) + Eigen::MatrixXd(qp.D[k]) * Eigen::VectorXd(u[k]), shape);
       soft(qp.idxs[k], qp.Zl[k], qp.Zu[k], qp.zl[k], qp.zu[k], dm.ng, shape);
     }
     qp.CN = normal<dm.ngN, dm.nx>();
-    rows(qp.lgN, qp.ugN, qp.CN * x[dm.N], shape);
+    rows(qp.lgN, qp.ugN, Eigen::MatrixXd(qp.CN) * Eigen::VectorXd(x[dm.N]), shape);
     soft(qp.idxsN, qp.ZlN, qp.ZuN, qp.zlN, qp.zuN, dm.ngN, shape);
   }
 

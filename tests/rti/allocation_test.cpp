@@ -70,12 +70,15 @@ TEST(RtiAllocation, NoAllocationWithErk4) {
   auto probe = std::make_unique<int>(1);  // the counter is live
   EXPECT_EQ(allocations.load() - before, 1);
   expect_no_allocation<test_models::Pendulum<IntegratorKind::explicit_rk4, 4, 2>>("pendulum, RK4");
-  expect_no_allocation<test_models::Oscillator<IntegratorKind::explicit_rk4, 4, 2>>("oscillator, RK4");
+  expect_no_allocation<test_models::Oscillator<IntegratorKind::explicit_rk4, 4, 2>>(
+      "oscillator, RK4");
 }
 
 TEST(RtiAllocation, NoAllocationWithCollocation) {
-  expect_no_allocation<test_models::Pendulum<IntegratorKind::radau_iia, 2, 2, 2>>("pendulum, Radau IIA s=2");
-  expect_no_allocation<test_models::Pendulum<IntegratorKind::gauss_legendre, 3, 1, 3>>("pendulum, Gauss-Legendre s=3");
+  expect_no_allocation<test_models::Pendulum<IntegratorKind::radau_iia, 2, 2, 2>>(
+      "pendulum, Radau IIA s=2");
+  expect_no_allocation<test_models::Pendulum<IntegratorKind::gauss_legendre, 3, 1, 3>>(
+      "pendulum, Gauss-Legendre s=3");
 }
 
 }  // namespace

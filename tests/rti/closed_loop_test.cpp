@@ -27,13 +27,14 @@ void expect_closed_loop_converges() {
     ASSERT_EQ(solver->preparation(), Status::success) << "step " << step;
     ASSERT_EQ(solver->feedback(x, u), Status::success) << "step " << step;
     max_u = std::max(max_u, std::abs(u[0]));
-    plant.integrate(x.data(), u.data(), Plant::default_parameters.data(), x.data(), nullptr, nullptr);
+    plant.integrate(x.data(), u.data(), Plant::default_parameters.data(), x.data(), nullptr,
+                    nullptr);
     solver->shift();
   }
   EXPECT_LT(std::abs(x[0]), 1e-3);
   EXPECT_LT(std::abs(x[1]), 1e-3);
   EXPECT_LE(max_u, M::default_parameters[1] + 1e-6);  // the bound held
-  EXPECT_GT(max_u, 5.0);  // and the start needed a large control
+  EXPECT_GT(max_u, 5.0);                              // and the start needed a large control
   EXPECT_EQ(solver->stats().failures, 0);
 }
 

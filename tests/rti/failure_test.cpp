@@ -91,4 +91,22 @@ TEST(RtiFailure, InfeasibleQpGivesTheSafeControlAndTheIterateIsKept) {
   EXPECT_EQ(solver->feedback(x, u), Status::success);
 }
 
+TEST(RtiFailure, CappedQpIsUsedInBoundedTimeModeOrRefusedOnRequest) {
+  std::array<double, 2> x{0.4, 0.0};
+  auto solver = running_solver(x);
+  const double safe = solver->control(0)[0];
+  solver->options().qp_max_iterations = 1;
+  std::array<double, 1> u{};
+  solver->options().accept_capped_qp = false;
+  ASSERT_EQ(solver->preparation(), Status::success);
+  EXPECT_EQ(solver->feedback(x, u), Status::max_iterations);
+  EXPECT_EQ(u[0], safe);
+  solver->options().accept_capped_qp = true;
+  ASSERT_EQ(solver->preparation(), Status::success);
+  EXPECT_EQ(solver->feedback(x, u), Status::max_iterations);
+  EXPECT_NE(u[0], safe);  // the capped QP's iterate was used
+  EXPECT_TRUE(std::isfinite(u[0]));
+  EXPECT_EQ(solver->stats().qp_iterations, 1);
+}
+
 }  // namespace

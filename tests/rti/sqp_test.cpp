@@ -73,7 +73,8 @@ TEST(RtiSqp, ConvergesFastToAStationaryPointOfTheNonlinearProblem) {
     auto up = u, um = u;
     up[k] += delta;
     um[k] -= delta;
-    const double g = (single_shooting_cost<M>(x0, up) - single_shooting_cost<M>(x0, um)) / (2 * delta);
+    const double g =
+        (single_shooting_cost<M>(x0, up) - single_shooting_cost<M>(x0, um)) / (2 * delta);
     worst = std::max(worst, std::abs(g));
   }
   EXPECT_LT(worst, 1e-6);
@@ -90,8 +91,29 @@ TEST(RtiSqp, ConvergesWithActiveBoundsAndSoftConstraintsUsingRadau) {
   solver->options().sqp_max_iterations = 40;
   ASSERT_EQ(solver->sqp(x0), Status::success) << "kkt " << solver->stats().kkt_residual;
   EXPECT_LT(solver->stats().kkt_residual, 1e-8);
-  EXPECT_NEAR(solver->control(0)[0], -6.0, 1e-6);  // the bound is active at the start
+  EXPECT_NEAR(solver->control(0)[0], -6.0, 1e-6);    // the bound is active at the start
   EXPECT_LT(std::abs(solver->state(M::N)[0]), 0.5);  // 1 s horizon, saturated: partly back
+}
+
+// A clock that advances one second per reading (the solver reads it a few times per iteration).
+double ticking_clock() noexcept {
+  static double t = 0.0;
+  return t += 1.0;
+}
+
+TEST(RtiSqp, StopsAtTheDeadlineWithTheBestIterateSoFar) {
+  using M = test_models::Pendulum<ocpgen::IntegratorKind::explicit_rk4, 4, 2>;
+  auto solver = std::make_unique<ocpgen::RtiSolver<M>>();
+  solver->options().clock = ticking_clock;
+  solver->options().sqp_time_budget = 8.5;  // a few iterations: the clock is read ~3 times each
+  solver->options().sqp_tolerance = 1e-14;
+  const std::array<double, 2> x0{0.25, 0.0};
+  EXPECT_EQ(solver->sqp(x0), Status::deadline);
+  EXPECT_GE(solver->stats().sqp_iterations, 1);
+  EXPECT_LT(solver->stats().sqp_iterations, 5);
+  EXPECT_GT(solver->stats().sqp_time, 0.0);
+  EXPECT_TRUE(std::isfinite(solver->control(0)[0]));
+  EXPECT_NE(solver->control(0)[0], 0.0);
 }
 
 }  // namespace

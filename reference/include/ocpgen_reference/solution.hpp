@@ -37,7 +37,7 @@ Guess<M> constant_guess(const std::array<double, M::nx>& x0) {
 enum class Hessian { limited_memory, finite_difference };
 
 struct Options {
-  double tol = 1e-10;  // Ipopt's scaled NLP error tolerance
+  double tol = 1e-10;  // Ipopt's scaled NLP error tolerance (1e-11 can stall at "acceptable")
   int max_iter = 3000;
   int print_level = 0;  // Ipopt's console verbosity: 0 is silent, 5 is Ipopt's default
   Hessian hessian = Hessian::limited_memory;

@@ -53,7 +53,8 @@ double RtiSolver<M>::kkt_residual(const State& x0) const noexcept {
   }
   // Stationarity in u_k, k < N, and x_k, k = 1..N (x_0 is fixed by the embedding).
   for (int k = 0; k < N; ++k) {
-    qp::Vec<nu> gu = q.r[k] + q.B[k].transpose() * d.pi[k] + q.D[k].transpose() * (d.lam_ug[k] - d.lam_lg[k]);
+    qp::Vec<nu> gu =
+        q.r[k] + q.B[k].transpose() * d.pi[k] + q.D[k].transpose() * (d.lam_ug[k] - d.lam_lg[k]);
     for (int i = 0; i < M::nbu; ++i) gu(q.idxbu[k](i)) += d.lam_ubu[k](i) - d.lam_lbu[k](i);
     for (int i = 0; i < nu; ++i) kkt.raise(kkt.stationarity, gu(i));
   }
@@ -79,8 +80,10 @@ double RtiSolver<M>::kkt_residual(const State& x0) const noexcept {
       kkt.row(lg(i) - sli, ug(i) + sui, lam_lg(i), lam_ug(i));
       if (j < 0) continue;
       // A side with an infinite bound has no slack (qp/ocp_qp.hpp), hence no condition.
-      if (std::isfinite(lg(i))) kkt.raise(kkt.stationarity, Zl(j) * sli + zl(j) - lam_lg(i) - lam_sl(j));
-      if (std::isfinite(ug(i))) kkt.raise(kkt.stationarity, Zu(j) * sui + zu(j) - lam_ug(i) - lam_su(j));
+      if (std::isfinite(lg(i)))
+        kkt.raise(kkt.stationarity, Zl(j) * sli + zl(j) - lam_lg(i) - lam_sl(j));
+      if (std::isfinite(ug(i)))
+        kkt.raise(kkt.stationarity, Zu(j) * sui + zu(j) - lam_ug(i) - lam_su(j));
       kkt.row(-sli, inf, lam_sl(j), 0.0);  // sl >= 0
       kkt.row(-sui, inf, lam_su(j), 0.0);  // su >= 0
     }
@@ -88,12 +91,14 @@ double RtiSolver<M>::kkt_residual(const State& x0) const noexcept {
   for (int k = 0; k < N; ++k) {
     rows(q.lg[k], q.ug[k], d.lam_lg[k], d.lam_ug[k], q.idxs[k], d.sl[k], d.su[k], d.lam_sl[k],
          d.lam_su[k], q.Zl[k], q.Zu[k], q.zl[k], q.zu[k]);
-    for (int i = 0; i < M::nbu; ++i) kkt.row(q.lbu[k](i), q.ubu[k](i), d.lam_lbu[k](i), d.lam_ubu[k](i));
+    for (int i = 0; i < M::nbu; ++i)
+      kkt.row(q.lbu[k](i), q.ubu[k](i), d.lam_lbu[k](i), d.lam_ubu[k](i));
   }
   rows(q.lgN, q.ugN, d.lam_lgN, d.lam_ugN, q.idxsN, d.slN, d.suN, d.lam_slN, d.lam_suN, q.ZlN,
        q.ZuN, q.zlN, q.zuN);
   for (int k = 1; k <= N; ++k) {
-    for (int i = 0; i < M::nbx; ++i) kkt.row(q.lbx[k](i), q.ubx[k](i), d.lam_lbx[k](i), d.lam_ubx[k](i));
+    for (int i = 0; i < M::nbx; ++i)
+      kkt.row(q.lbx[k](i), q.ubx[k](i), d.lam_lbx[k](i), d.lam_ubx[k](i));
   }
   return kkt.max();
 }

@@ -49,8 +49,7 @@ bool RtiSolver<M>::linearise_stage(int k) noexcept {
     qp_.lg[k](i) = lh(i) - h_[k][i];
     qp_.ug[k](i) = uh(i) - h_[k][i];
   }
-  M::stage_slack_weights(p, qp_.zl[k].data(), qp_.zu[k].data(), qp_.Zl[k].data(),
-                         qp_.Zu[k].data());
+  M::stage_slack_weights(p, qp_.zl[k].data(), qp_.zu[k].data(), qp_.Zl[k].data(), qp_.Zu[k].data());
   if (k > 0) {  // x_0 is fixed by the embedding: its bounds are not the QP's business
     qp::Vec<M::nbx> lb, ub;
     M::state_bounds(p, lb.data(), ub.data());

@@ -18,8 +18,8 @@ struct RtiOptions {
   // Full SQP (sqp()): stop when the KKT residual is below the tolerance.
   double sqp_tolerance = 1e-8;
   int sqp_max_iterations = 50;
-  double armijo = 1e-4;         // sufficient-decrease fraction of the merit line search
-  double min_step = 1e-6;       // smallest line-search step before giving up with a full step
+  double armijo = 1e-4;    // sufficient-decrease fraction of the merit line search
+  double min_step = 1e-6;  // smallest line-search step before giving up with a full step
   // Optional clock: times every phase, and sqp() stops with Status::deadline once it has run
   // for sqp_time_budget seconds (the best iterate so far is kept).
   ClockFunction clock = nullptr;

@@ -101,7 +101,8 @@ double RtiSolver<M>::merit(const State& x0, double penalty, bool& ok) noexcept {
     const double* x = x_trial_[k].data();
     const double* u = u_trial_[k].data();
     const double* p = p_[k].data();
-    if (integrator_.integrate(warm_[k], x, u, p, x_end.data(), nullptr, nullptr) != Status::success) {
+    if (integrator_.integrate(warm_[k], x, u, p, x_end.data(), nullptr, nullptr) !=
+        Status::success) {
       ok = false;
       return std::numeric_limits<double>::infinity();
     }
@@ -121,7 +122,8 @@ double RtiSolver<M>::merit(const State& x0, double penalty, bool& ok) noexcept {
       }
     }
     M::control_bounds(p, lbu.data(), ubu.data());
-    for (int i = 0; i < M::nbu; ++i) infeasibility += rti_detail::violation(u[M::idxbu[i]], lbu(i), ubu(i));
+    for (int i = 0; i < M::nbu; ++i)
+      infeasibility += rti_detail::violation(u[M::idxbu[i]], lbu(i), ubu(i));
   }
   for (int k = 1; k <= N; ++k) {
     M::state_bounds(p_[k].data(), lbx.data(), ubx.data());
@@ -163,7 +165,8 @@ double RtiSolver<M>::infeasibility_at_linearisation() const noexcept {
   for (int k = 0; k < N; ++k) {
     v += qp_.b[k].template lpNorm<1>();
     for (int i = 0; i < nh; ++i) {
-      if (rti_detail::soft_slot(M::idxsh, i) < 0) v += rti_detail::violation(0.0, qp_.lg[k](i), qp_.ug[k](i));
+      if (rti_detail::soft_slot(M::idxsh, i) < 0)
+        v += rti_detail::violation(0.0, qp_.lg[k](i), qp_.ug[k](i));
     }
     for (int i = 0; i < M::nbu; ++i) v += rti_detail::violation(0.0, qp_.lbu[k](i), qp_.ubu[k](i));
   }
@@ -171,7 +174,8 @@ double RtiSolver<M>::infeasibility_at_linearisation() const noexcept {
     for (int i = 0; i < M::nbx; ++i) v += rti_detail::violation(0.0, qp_.lbx[k](i), qp_.ubx[k](i));
   }
   for (int i = 0; i < nhN; ++i) {
-    if (rti_detail::soft_slot(M::idxshN, i) < 0) v += rti_detail::violation(0.0, qp_.lgN(i), qp_.ugN(i));
+    if (rti_detail::soft_slot(M::idxshN, i) < 0)
+      v += rti_detail::violation(0.0, qp_.lgN(i), qp_.ugN(i));
   }
   return v;
 }

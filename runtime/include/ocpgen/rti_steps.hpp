@@ -21,11 +21,25 @@ void zero_solution(qp::OcpQpSolution<dm>& s) noexcept {
   auto zero = [](auto& stages) {
     for (auto& v : stages) v.setZero();
   };
-  zero(s.x); zero(s.u); zero(s.pi); zero(s.lam_lbx); zero(s.lam_ubx); zero(s.lam_lbu);
-  zero(s.lam_ubu); zero(s.lam_lg); zero(s.lam_ug); zero(s.sl); zero(s.su); zero(s.lam_sl);
+  zero(s.x);
+  zero(s.u);
+  zero(s.pi);
+  zero(s.lam_lbx);
+  zero(s.lam_ubx);
+  zero(s.lam_lbu);
+  zero(s.lam_ubu);
+  zero(s.lam_lg);
+  zero(s.lam_ug);
+  zero(s.sl);
+  zero(s.su);
+  zero(s.lam_sl);
   zero(s.lam_su);
-  s.lam_lgN.setZero(); s.lam_ugN.setZero(); s.slN.setZero(); s.suN.setZero();
-  s.lam_slN.setZero(); s.lam_suN.setZero();
+  s.lam_lgN.setZero();
+  s.lam_ugN.setZero();
+  s.slN.setZero();
+  s.suN.setZero();
+  s.lam_slN.setZero();
+  s.lam_suN.setZero();
   s.objective = 0.0;
 }
 

@@ -5,7 +5,8 @@
 namespace test_models {
 
 template <int nx, int nu>
-void forward_from_jacobian(const double* Jx, const double* Ju, const double* S, double* dS) noexcept {
+void forward_from_jacobian(const double* Jx, const double* Ju, const double* S,
+                           double* dS) noexcept {
   for (int c = 0; c < nx + nu; ++c) {
     for (int r = 0; r < nx; ++r) {
       double acc = c >= nx ? Ju[(c - nx) * nx + r] : 0.0;

@@ -38,8 +38,8 @@ struct Oscillator {
     f[0] = x[1];
     f[1] = -p[0] * p[0] * x[0] + u[0];
   }
-  static void ode_jacobian(const double* x, const double* u, const double* p, double* f,
-                           double* Jx, double* Ju) noexcept {
+  static void ode_jacobian(const double* x, const double* u, const double* p, double* f, double* Jx,
+                           double* Ju) noexcept {
     ode(x, u, p, f);
     Jx[0] = 0.0;
     Jx[1] = -p[0] * p[0];

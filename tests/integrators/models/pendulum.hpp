@@ -32,13 +32,13 @@ struct Pendulum {
     f[0] = x[1];
     f[1] = p[2] * std::sin(x[0]) - damping * x[1] + u[0];
   }
-  static void ode_jacobian(const double* x, const double* u, const double* p, double* f,
-                           double* Jx, double* Ju) noexcept {
+  static void ode_jacobian(const double* x, const double* u, const double* p, double* f, double* Jx,
+                           double* Ju) noexcept {
     ode(x, u, p, f);
-    Jx[0] = 0.0;                     // df0/dx0
-    Jx[1] = p[2] * std::cos(x[0]);   // df1/dx0
-    Jx[2] = 1.0;                     // df0/dx1
-    Jx[3] = -damping;                // df1/dx1
+    Jx[0] = 0.0;                    // df0/dx0
+    Jx[1] = p[2] * std::cos(x[0]);  // df1/dx0
+    Jx[2] = 1.0;                    // df0/dx1
+    Jx[3] = -damping;               // df1/dx1
     Ju[0] = 0.0;
     Ju[1] = 1.0;
   }

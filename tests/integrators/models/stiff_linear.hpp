@@ -28,8 +28,8 @@ struct StiffLinear {
     f[0] = -x[0] + u[0];
     f[1] = -p[0] * x[1];
   }
-  static void ode_jacobian(const double* x, const double* u, const double* p, double* f,
-                           double* Jx, double* Ju) noexcept {
+  static void ode_jacobian(const double* x, const double* u, const double* p, double* f, double* Jx,
+                           double* Ju) noexcept {
     ode(x, u, p, f);
     Jx[0] = -1.0;
     Jx[1] = 0.0;
@@ -45,8 +45,8 @@ struct StiffLinear {
     ode_jacobian(x, u, p, f, Jx.data(), Ju.data());
     forward_from_jacobian<nx, nu>(Jx.data(), Ju.data(), S, dS);
   }
-  static void stage_residual(const double* x, const double* u, const double*, double* r,
-                             double* Jx, double* Ju) noexcept {
+  static void stage_residual(const double* x, const double* u, const double*, double* r, double* Jx,
+                             double* Ju) noexcept {
     r[0] = x[0];
     r[1] = x[1];
     r[2] = u[0];

@@ -3,7 +3,8 @@
 // M::integrator_steps equal steps, with exact sensitivities by the implicit function theorem.
 //
 // Per step, the unknowns are the stage derivatives K = (k_1..k_s) of the collocation equations
-//   G(K, x) = k_i - f(x + h sum_l a_il k_l, u) = 0,   dG/dK = I - h [a_il fx(X_i)]   (the "collocation
+//   G(K, x) = k_i - f(x + h sum_l a_il k_l, u) = 0,   dG/dK = I - h [a_il fx(X_i)]   (the
+//   "collocation
 // matrix"). Newton uses a fixed number of simplified iterations (M::newton_iterations) started from
 // the previous call's stage values. After the iterations the collocation matrix is rebuilt at the
 // final stages and factorised once; that one LU gives the IFT sensitivities of this step,
@@ -85,7 +86,8 @@ class Collocation {
       for (int i = 0; i < s; ++i) xk_ += (h * tableau.b[i]) * K.template segment<nx>(i * nx);
     }
     for (int i = 0; i < nx; ++i) x_next[i] = xk_(i);
-    bool finite = contracting && all_finite(xk_.data(), nx) && all_finite(warm.K.data(), steps * nK);
+    bool finite =
+        contracting && all_finite(xk_.data(), nx) && all_finite(warm.K.data(), steps * nK);
     if (sens) {
       for (int i = 0; i < nx * nx; ++i) Sx[i] = S_.data()[i];
       for (int i = 0; i < nx * nu; ++i) Su[i] = S_.data()[nx * nx + i];

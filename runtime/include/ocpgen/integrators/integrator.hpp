@@ -14,8 +14,7 @@
 namespace ocpgen {
 
 template <OcpModel M>
-using Integrator =
-    std::conditional_t<M::integrator == IntegratorKind::explicit_rk4, Erk4<M>,
-                       Collocation<M, M::integrator, M::integrator_stages>>;
+using Integrator = std::conditional_t<M::integrator == IntegratorKind::explicit_rk4, Erk4<M>,
+                                      Collocation<M, M::integrator, M::integrator_stages>>;
 
 }  // namespace ocpgen

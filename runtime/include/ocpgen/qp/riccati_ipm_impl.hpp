@@ -105,7 +105,10 @@ typename RiccatiIpm<dm>::VecC RiccatiIpm<dm>::stage_rows(const OcpQp<dm>& qp, in
   VecC c;
   for (int i = 0; i < dm.nbx; ++i) c(i) = x(qp.idxbx[k](i));
   for (int i = 0; i < dm.nbu; ++i) c(dm.nbx + i) = u(qp.idxbu[k](i));
-  c.template tail<dm.ng>().noalias() = qp.C[k] * x + qp.D[k] * u;
+  if constexpr (dm.ng > 0) {
+    c.template tail<dm.ng>().noalias() = qp.C[k] * x;
+    c.template tail<dm.ng>().noalias() += qp.D[k] * u;
+  }
   return c;
 }
 
@@ -114,7 +117,7 @@ typename RiccatiIpm<dm>::VecCN RiccatiIpm<dm>::terminal_rows(const OcpQp<dm>& qp
                                                              const VecX& x) const noexcept {
   VecCN c;
   for (int i = 0; i < dm.nbx; ++i) c(i) = x(qp.idxbx[N](i));
-  c.template tail<dm.ngN>().noalias() = qp.CN * x;
+  if constexpr (dm.ngN > 0) c.template tail<dm.ngN>().noalias() = qp.CN * x;
   return c;
 }
 
@@ -170,20 +173,20 @@ void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
   for (int k = 0; k <= N; ++k) {
     if (k < N) {
       const VecC dual = ineq_[k].lamu - ineq_[k].laml;
-      VecU ru = qp.R[k] * u_[k] + qp.S[k] * x_[k] + qp.r[k] + qp.B[k].transpose() * pi_[k] +
-                qp.D[k].transpose() * dual.template tail<dm.ng>();
+      VecU ru = qp.R[k] * u_[k] + qp.S[k] * x_[k] + qp.r[k] + qp.B[k].transpose() * pi_[k];
+      if constexpr (dm.ng > 0) ru.noalias() += qp.D[k].transpose() * dual.template tail<dm.ng>();
       for (int i = 0; i < dm.nbu; ++i) ru(qp.idxbu[k](i)) += dual(dm.nbx + i);
       stat = std::max(stat, ru.cwiseAbs().maxCoeff());
       if (k == 0) continue;
       VecX rx = qp.Q[k] * x_[k] + qp.S[k].transpose() * u_[k] + qp.q[k] +
-                qp.A[k].transpose() * pi_[k] - pi_[k - 1] +
-                qp.C[k].transpose() * dual.template tail<dm.ng>();
+                qp.A[k].transpose() * pi_[k] - pi_[k - 1];
+      if constexpr (dm.ng > 0) rx.noalias() += qp.C[k].transpose() * dual.template tail<dm.ng>();
       for (int i = 0; i < dm.nbx; ++i) rx(qp.idxbx[k](i)) += dual(i);
       stat = std::max(stat, rx.cwiseAbs().maxCoeff());
     } else {
       const VecCN dual = ineqN_.lamu - ineqN_.laml;
-      VecX rx = qp.Q[N] * x_[N] + qp.q[N] - pi_[N - 1] +
-                qp.CN.transpose() * dual.template tail<dm.ngN>();
+      VecX rx = qp.Q[N] * x_[N] + qp.q[N] - pi_[N - 1];
+      if constexpr (dm.ngN > 0) rx.noalias() += qp.CN.transpose() * dual.template tail<dm.ngN>();
       for (int i = 0; i < dm.nbx; ++i) rx(qp.idxbx[N](i)) += dual(i);
       stat = std::max(stat, rx.cwiseAbs().maxCoeff());
     }
@@ -202,16 +205,17 @@ template <Dims dm>
 void RiccatiIpm<dm>::build_gradients(const OcpQp<dm>& qp) noexcept {
   for (int k = 0; k < N; ++k) {
     const VecC& g = ineq_[k].gamma;
-    gu_[k].noalias() = qp.R[k] * u_[k] + qp.S[k] * x_[k] + qp.r[k] +
-                       qp.D[k].transpose() * g.template tail<dm.ng>();
+    gu_[k].noalias() = qp.R[k] * u_[k] + qp.S[k] * x_[k] + qp.r[k];
+    if constexpr (dm.ng > 0) gu_[k].noalias() += qp.D[k].transpose() * g.template tail<dm.ng>();
     for (int i = 0; i < dm.nbu; ++i) gu_[k](qp.idxbu[k](i)) += g(dm.nbx + i);
     if (k == 0) continue;
-    gx_[k].noalias() = qp.Q[k] * x_[k] + qp.S[k].transpose() * u_[k] + qp.q[k] +
-                       qp.C[k].transpose() * g.template tail<dm.ng>();
+    gx_[k].noalias() = qp.Q[k] * x_[k] + qp.S[k].transpose() * u_[k] + qp.q[k];
+    if constexpr (dm.ng > 0) gx_[k].noalias() += qp.C[k].transpose() * g.template tail<dm.ng>();
     for (int i = 0; i < dm.nbx; ++i) gx_[k](qp.idxbx[k](i)) += g(i);
   }
   const VecCN& g = ineqN_.gamma;
-  gx_[N].noalias() = qp.Q[N] * x_[N] + qp.q[N] + qp.CN.transpose() * g.template tail<dm.ngN>();
+  gx_[N].noalias() = qp.Q[N] * x_[N] + qp.q[N];
+  if constexpr (dm.ngN > 0) gx_[N].noalias() += qp.CN.transpose() * g.template tail<dm.ngN>();
   for (int i = 0; i < dm.nbx; ++i) gx_[N](qp.idxbx[N](i)) += g(i);
 }
 
@@ -221,7 +225,10 @@ bool RiccatiIpm<dm>::factorise(const OcpQp<dm>& qp) noexcept {
   {
     const auto& w = ineqN_.w;
     P_[N] = qp.Q[N];
-    P_[N].noalias() += qp.CN.transpose() * w.template tail<dm.ngN>().asDiagonal() * qp.CN;
+    if constexpr (dm.ngN > 0) {
+      const Mat<dm.ngN, nx> WC = w.template tail<dm.ngN>().asDiagonal() * qp.CN;
+      P_[N].noalias() += qp.CN.transpose() * WC;
+    }
     for (int i = 0; i < dm.nbx; ++i) P_[N](qp.idxbx[N](i), qp.idxbx[N](i)) += w(i);
   }
   Mat<nx, nx> PA;
@@ -230,24 +237,29 @@ bool RiccatiIpm<dm>::factorise(const OcpQp<dm>& qp) noexcept {
   Mat<nu, nu> Rbar;
   for (int k = N - 1; k >= 0; --k) {
     const auto& w = ineq_[k].w;
-    const auto wg = w.template tail<dm.ng>().asDiagonal();
+    Mat<dm.ng, nx> WC;
+    Mat<dm.ng, nu> WD;
+    if constexpr (dm.ng > 0) {
+      WC.noalias() = w.template tail<dm.ng>().asDiagonal() * qp.C[k];
+      WD.noalias() = w.template tail<dm.ng>().asDiagonal() * qp.D[k];
+    }
     PA.noalias() = P_[k + 1] * qp.A[k];
     PB.noalias() = P_[k + 1] * qp.B[k];
     Rbar = qp.R[k];
     Rbar.noalias() += qp.B[k].transpose() * PB;
-    Rbar.noalias() += qp.D[k].transpose() * wg * qp.D[k];
+    if constexpr (dm.ng > 0) Rbar.noalias() += qp.D[k].transpose() * WD;
     for (int i = 0; i < dm.nbu; ++i) Rbar(qp.idxbu[k](i), qp.idxbu[k](i)) += w(dm.nbx + i);
     Rbar_[k].compute(Rbar);
     if (Rbar_[k].info() != Eigen::Success) return false;
     Sbar = qp.S[k];
     Sbar.noalias() += qp.B[k].transpose() * PA;
-    Sbar.noalias() += qp.D[k].transpose() * wg * qp.C[k];
+    if constexpr (dm.ng > 0) Sbar.noalias() += WD.transpose() * qp.C[k];
     K_[k] = -Rbar_[k].solve(Sbar);
     if (k == 0) break;
     Mat<nx, nx>& P = P_[k];
     P = qp.Q[k];
     P.noalias() += qp.A[k].transpose() * PA;
-    P.noalias() += qp.C[k].transpose() * wg * qp.C[k];
+    if constexpr (dm.ng > 0) P.noalias() += qp.C[k].transpose() * WC;
     for (int i = 0; i < dm.nbx; ++i) P(qp.idxbx[k](i), qp.idxbx[k](i)) += w(i);
     P.noalias() += Sbar.transpose() * K_[k];
     P = 0.5 * (P + P.transpose()).eval();
@@ -263,8 +275,9 @@ void RiccatiIpm<dm>::solve_newton(const OcpQp<dm>& qp) noexcept {
   VecX v;
   VecU rbar;
   for (int k = N - 1; k >= 0; --k) {
-    v.noalias() = P_[k + 1] * e_[k];
-    v += p_[k + 1];
+    // value-function gradient at dx_{k+1} = A dx + B du - e: P (-e) + p
+    v = p_[k + 1];
+    v.noalias() -= P_[k + 1] * e_[k];
     rbar.noalias() = gu_[k] + qp.B[k].transpose() * v;
     kff_[k] = -Rbar_[k].solve(rbar);
     if (k == 0) break;
@@ -281,14 +294,14 @@ void RiccatiIpm<dm>::solve_newton(const OcpQp<dm>& qp) noexcept {
   {
     VecCN dc;
     for (int i = 0; i < dm.nbx; ++i) dc(i) = dx_[N](qp.idxbx[N](i));
-    dc.template tail<dm.ngN>().noalias() = qp.CN * dx_[N];
+    if constexpr (dm.ngN > 0) dc.template tail<dm.ngN>().noalias() = qp.CN * dx_[N];
     ineqN_.recover(dc);
   }
 }
 
 template <Dims dm>
 double RiccatiIpm<dm>::max_step() const noexcept {
-  double a = ineqN_.max_step(1.0);
+  double a = ineqN_.max_step(1e300);
   for (int k = 0; k < N; ++k) a = ineq_[k].max_step(a);
   return a;
 }
@@ -393,7 +406,7 @@ Status RiccatiIpm<dm>::solve(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexce
       break;
     }
     const double mu = stats_.mu;
-    const double alpha_aff = max_step();
+    const double alpha_aff = std::min(1.0, max_step());
     const double mu_aff = n_ineq_ > 0.0 ? complementarity_after(alpha_aff) / n_ineq_ : 0.0;
     const double ratio = mu > 0.0 ? mu_aff / mu : 0.0;
     const double sigma = std::clamp(ratio * ratio * ratio, 0.0, 1.0);
