@@ -68,7 +68,7 @@ void print_accuracy_table(const std::vector<Option>& options, const std::vector<
   for (const Option& o : options) {
     const Accuracy a = o.accuracy(points, flows);
     const double R = max_amplification(o.tableau, Model::dt / o.steps, eig);
-    fmt::print("| {} | {} | {} | {} | {} | {:.4f} | {} | {}, {} |\n", o.name, sci(a.erel_cold), sci(a.erel_warm), sci(a.sx),
+    fmt::print("| {} | {} | {} | {} | {} | {:.6f} | {} | {}, {} |\n", o.name, sci(a.erel_cold), sci(a.erel_warm), sci(a.sx),
                sci(a.su), R, a.worst_point, a.cold_failures, a.warm_failures);
   }
 }

@@ -1,5 +1,6 @@
 # The Ipopt reference on hand-written models (models/): a linear-quadratic one with a closed-form
-# optimum and a nonlinear pendulum swing-up with bounds, hard and soft rows.
+# optimum and a nonlinear pendulum swing-up with bounds, hard and soft rows. sqp_agreement also
+# compiles the runtime RtiSolver against the reference.
 foreach(name lq_optimum derivative_check pendulum_solution hessian solve_main sqp_agreement)
   ocpgen_add_test(ipopt_${name}_test SOURCES ${name}_test.cpp LIBS ocpgen_reference)
 endforeach()

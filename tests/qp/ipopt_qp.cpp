@@ -99,7 +99,6 @@ IpoptQpResult solve_with_ipopt(const FullSpaceQp& qp) {
   app->Options()->SetStringValue("hessian_constant", "yes");
   app->Options()->SetStringValue("jac_c_constant", "yes");
   app->Options()->SetStringValue("jac_d_constant", "yes");
-  app->Options()->SetStringValue("mehrotra_algorithm", "yes");
   app->Options()->SetIntegerValue("max_iter", 500);
   if (app->Initialize() != Ipopt::Solve_Succeeded) return result;
   app->OptimizeTNLP(nlp);

@@ -68,15 +68,6 @@ class LagrangianHessian {
       for (int r = c; r < n; ++r) sink.put(first + r, first + c, 0.5 * (block[r + n * c] + block[c + n * r]));
   }
 
-  // d(Lagrangian)/dh of node k's rows: a soft row's two rows both differentiate to dh.
-  template <int rows, int soft, class Idx>
-  static std::array<double, rows> row_multipliers(int k, const Idx& idxs, const double* lambda) {
-    std::array<double, rows> mu{};
-    for (int i = 0; i < rows; ++i) mu[i] = lambda[L::h_row(k) + i];
-    for (int j = 0; j < soft; ++j) mu[idxs[j]] += lambda[L::soft_upper_row(k) + j];
-    return mu;
-  }
-
   // The gradient of node k's part of the Lagrangian with respect to z = (x_k, u_k).
   bool stage_gradient(int k, const double* z, double obj_factor, const std::array<double, nh>& mu,
                       const double* pi, std::array<double, nz>& grad) {
@@ -142,7 +133,7 @@ class LagrangianHessian {
 
   bool stage_block(int k, const double* w, double obj_factor, const double* lambda,
                    std::array<double, nz * nz>& block) {
-    const auto mu = row_multipliers<nh, nsh>(k, M::idxsh, lambda);
+    const auto mu = L::template path_row_multipliers<nh, nsh>(k, M::idxsh, lambda);
     const double* pi = lambda + L::continuity_row(k);
     return difference<nz>(
         w, L::x(k),
@@ -154,7 +145,7 @@ class LagrangianHessian {
 
   bool terminal_block(const double* w, double obj_factor, const double* lambda,
                       std::array<double, nx * nx>& block) {
-    const auto mu = row_multipliers<nhN, nshN>(N, M::idxshN, lambda);
+    const auto mu = L::template path_row_multipliers<nhN, nshN>(N, M::idxshN, lambda);
     return difference<nx>(
         w, L::x(N),
         [&](const double* x, std::array<double, nx>& g) { return terminal_gradient(x, obj_factor, mu, g); },

@@ -13,6 +13,7 @@
 //               hN[idxshN] - suN               <= uhN    (nshN)
 // A soft row i therefore appears twice: as lh_i <= h_i + sl and as h_i - su <= uh_i, which is
 // exactly lh - sl <= h <= uh + su with sl, su >= 0 (model.hpp).
+#include <array>
 #include <ocpgen/model.hpp>
 
 namespace ocpgen::reference {
@@ -43,6 +44,16 @@ struct NlpLayout {
   static constexpr int nz = nx + nu;
   static constexpr int stage_jacobian_nonzeros = nh * nz + nsh + nsh * (nz + 1) + nx * nz + nx;
   static constexpr int terminal_jacobian_nonzeros = nhN * nx + nshN + nshN * (nx + 1);
+  // d(Lagrangian)/dh of node k's path rows (k = N: terminal) from Ipopt's lambda: a soft row's two
+  // rows both differentiate to dh, so their multipliers add.
+  template <int rows, int soft, class Idx>
+  static std::array<double, rows> path_row_multipliers(int k, const Idx& idxs, const double* lambda) {
+    std::array<double, rows> mu{};
+    for (int i = 0; i < rows; ++i) mu[i] = lambda[h_row(k) + i];
+    for (int j = 0; j < soft; ++j) mu[idxs[j]] += lambda[soft_upper_row(k) + j];
+    return mu;
+  }
+
   static constexpr int jacobian_nonzeros = nx + N * stage_jacobian_nonzeros + terminal_jacobian_nonzeros;
 };
 

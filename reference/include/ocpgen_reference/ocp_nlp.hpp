@@ -195,11 +195,11 @@ class OcpNlp final : public Ipopt::TNLP {
       std::copy(w + L::sl(k), w + L::sl(k) + nsh, s.sl[k].begin());
       std::copy(w + L::su(k), w + L::su(k) + nsh, s.su[k].begin());
       for (int i = 0; i < nx; ++i) s.pi[k + 1][i] = lambda[L::continuity_row(k) + i];
-      row_multipliers<nh, nsh>(k, M::idxsh, lambda, s.lam_h[k]);
+      s.lam_h[k] = L::template path_row_multipliers<nh, nsh>(k, M::idxsh, lambda);
     }
     std::copy(w + L::sl(N), w + L::sl(N) + nshN, s.slN.begin());
     std::copy(w + L::su(N), w + L::su(N) + nshN, s.suN.begin());
-    row_multipliers<nhN, nshN>(N, M::idxshN, lambda, s.lam_hN);
+    s.lam_hN = L::template path_row_multipliers<nhN, nshN>(N, M::idxshN, lambda);
   }
 
  private:
@@ -237,12 +237,6 @@ class OcpNlp final : public Ipopt::TNLP {
       g[L::h_row(k) + idxs[j]] += w[L::sl(k) + j];
       g[L::soft_upper_row(k) + j] = h[idxs[j]] - w[L::su(k) + j];
     }
-  }
-
-  template <int rows, int soft, class Idx>
-  static void row_multipliers(int k, const Idx& idxs, const double* lambda, std::array<double, rows>& out) {
-    for (int i = 0; i < rows; ++i) out[i] = lambda[L::h_row(k) + i];
-    for (int j = 0; j < soft; ++j) out[idxs[j]] += lambda[L::soft_upper_row(k) + j];
   }
 
   // Cost (model.hpp) and, if grad is given, its gradient J' W r plus the slack terms Z s + z.

@@ -41,7 +41,9 @@ struct Options {
   int max_iter = 3000;
   int print_level = 0;  // Ipopt's console verbosity: 0 is silent, 5 is Ipopt's default
   Hessian hessian = Hessian::limited_memory;
-  int lbfgs_history = 6;  // pairs kept by the limited-memory Hessian (Ipopt's default)
+  // Pairs kept by the limited-memory Hessian: Ipopt's default 6 leaves a 10x larger primal error
+  // on the LQ test at the same tol (5e-9 instead of 5e-10).
+  int lbfgs_history = 20;
   // Any further Ipopt option, by type, e.g. strings["mu_strategy"] = "adaptive".
   std::map<std::string, std::string> strings;
   std::map<std::string, double> numbers;
