@@ -12,7 +12,7 @@ function(ocpgen_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 
-foreach(unit expr ad emit qp model cli integrators rti generated ipopt sim)
+foreach(unit expr ad emit qp model cli integrators rti generated ipopt ipopt_aircraft sim)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${unit}/CMakeLists.txt)
     add_subdirectory(${unit})
   endif()

@@ -7,29 +7,51 @@
 //
 // Slacks: the soft stage rows of models/aircraft.ocp are, in order, the 7 envelope rows and then
 // the NO obstacle rows; node 0's QP slacks (the larger of its lower and upper slack) are reported.
+//
+// The first plan: the spec's known trap ("the rotation matrix leaves SO(3)") is an initial guess
+// far from the U-turn's first plan. RtiControllerOptions chooses how the first iterate is made
+// and whether a full SQP solve converges it before the first feedback (docs/rti.md, measured).
 #include <algorithm>
 #include <chrono>
 #include <string>
 #include <utility>
 
+#include <ocpgen/integrators/integrator.hpp>
+#include <ocpgen/rti.hpp>
+
 #include "controller.hpp"
 
 namespace flight {
+
+enum class InitialGuess {
+  measured_state,    // the measured state at every node, surfaces still, thrust held
+  trim_simulation,   // the measured state flown forward with those controls by the model
+  reference,         // the state reference of every node (position, velocity, attitude from gamma)
+};
+
+struct RtiControllerOptions {
+  InitialGuess initial_guess = InitialGuess::reference;
+  int initial_sqp_iterations = 3;  // > 0: sqp(x0) with this many iterations before the first step
+};
+
+namespace detail {
+template <class M>
+M model_of(const ocpgen::RtiSolver<M>&);
+}  // namespace detail
 
 template <class Solver>
 class RtiController final : public Controller {
  public:
   // `solver` must outlive the controller (a generated solver is large: its owner keeps it).
-  RtiController(Solver& solver, std::string name) : solver_(solver), name_(std::move(name)) {}
+  RtiController(Solver& solver, std::string name, RtiControllerOptions options = {})
+      : solver_(solver), name_(std::move(name)), options_(options) {}
 
   std::string name() const override { return name_; }
 
   ControlResult control(double, const State& x, const Horizon& horizon) override {
     for (int k = 0; k <= N; ++k) set_node(k, horizon[k]);
     if (first_) {
-      // The first iterate: the measured state everywhere, surfaces still, thrust held.
-      for (int k = 0; k <= N; ++k) solver_.set_state_guess(k, x);
-      for (int k = 0; k < N; ++k) solver_.set_control_guess(k, {0.0, 0.0, 0.0, x[idx::u4]});
+      initialise(x, horizon);
       first_ = false;
     }
     using clock = std::chrono::steady_clock;
@@ -53,6 +75,38 @@ class RtiController final : public Controller {
   }
 
  private:
+  using Model = decltype(detail::model_of(std::declval<Solver&>()));
+
+  // Surfaces still and thrust held at every interval; the states as the options say. A failed
+  // initial SQP solve leaves its iterate, which the first real-time iteration starts from.
+  void initialise(const State& x, const Horizon& horizon) {
+    const Control hold{0.0, 0.0, 0.0, x[idx::u4]};
+    for (int k = 0; k < N; ++k) solver_.set_control_guess(k, hold);
+    State xk = x;
+    ocpgen::Integrator<Model> integrator;
+    for (int k = 0; k <= N; ++k) {
+      switch (options_.initial_guess) {
+        case InitialGuess::measured_state: solver_.set_state_guess(k, x); break;
+        case InitialGuess::reference: solver_.set_state_guess(k, horizon[k].x_ref); break;
+        case InitialGuess::trim_simulation:
+          solver_.set_state_guess(k, xk);
+          if (k < N) {
+            State next{};
+            integrator.integrate(xk.data(), hold.data(), solver_.parameters(k).data(), next.data(),
+                                 nullptr, nullptr);
+            xk = next;
+          }
+          break;
+      }
+    }
+    if (options_.initial_sqp_iterations > 0) {
+      const int saved = solver_.options().sqp_max_iterations;
+      solver_.options().sqp_max_iterations = options_.initial_sqp_iterations;
+      solver_.sqp(x);
+      solver_.options().sqp_max_iterations = saved;
+    }
+  }
+
   void set_node(int k, const NodeData& d) {
     solver_.set_x_ref(k, d.x_ref);
     solver_.set_u_ref(k, d.u_ref);
@@ -73,6 +127,7 @@ class RtiController final : public Controller {
 
   Solver& solver_;
   std::string name_;
+  RtiControllerOptions options_;
   bool first_ = true;
 };
 

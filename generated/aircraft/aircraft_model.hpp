@@ -27,7 +27,7 @@ struct Model {
   static constexpr double dt = 0.5;
   static constexpr ocpgen::IntegratorKind integrator = ocpgen::IntegratorKind::radau_iia;
   static constexpr int integrator_stages = 2;
-  static constexpr int integrator_steps = 4;
+  static constexpr int integrator_steps = 3;
   static constexpr int newton_iterations = 2;
 
   static constexpr std::array<int, 4> idxbx = {18, 19, 20, 21};

@@ -16,3 +16,9 @@ if(TARGET aircraft_solver AND TARGET flight_sim_lib)
                   LIBS aircraft_solver flight_sim_lib ocpgen_allocation_counter)
   target_compile_options(generated_aircraft_solver_test PRIVATE -fno-exceptions -fno-rtti)
 endif()
+
+# Issue 7's closed-loop scenario results (host code: the simulator library throws on bad files).
+if(TARGET aircraft_solver AND TARGET flight_sim_lib)
+  ocpgen_add_test(generated_aircraft_scenarios_test SOURCES aircraft_scenarios_test.cpp
+                  LIBS aircraft_solver flight_sim_lib)
+endif()

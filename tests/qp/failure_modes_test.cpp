@@ -61,6 +61,23 @@ TEST_F(AircraftFixture, NanInAnyDataIsNonfiniteInputAndNextCallSolves) {
   EXPECT_NEAR(sol->objective, objective, 1e-9 * std::abs(objective));
 }
 
+// Finite data whose Newton steps overflow: numerical failure. The failed call must leave nothing
+// behind (stale second-order terms, inf in the workspace): the next good QP is solved exactly as
+// by a fresh solver.
+TEST_F(AircraftFixture, OverflowIsNumericalFailureAndLeavesNoStateBehind) {
+  auto fresh = std::make_unique<RiccatiIpm<kDims>>();
+  auto fresh_sol = std::make_unique<OcpQpSolution<kDims>>();
+  ASSERT_EQ(fresh->solve(*qp, *fresh_sol), Status::success);
+  auto bad = std::make_unique<OcpQp<kDims>>(*qp);
+  bad->b[2].setConstant(1e200);  // finite steps whose products dt .* dlam overflow
+  EXPECT_EQ(solver->solve(*bad, *sol), Status::numerical_failure);
+  EXPECT_TRUE(solution_finite());
+  ASSERT_EQ(solver->solve(*qp, *sol), Status::success);
+  EXPECT_EQ(solver->stats().iterations, fresh->stats().iterations);
+  EXPECT_EQ(sol->objective, fresh_sol->objective);
+  EXPECT_EQ(sol->u[0], fresh_sol->u[0]);
+}
+
 TEST_F(AircraftFixture, WarmStartFromSolutionSavesIterations) {
   ASSERT_EQ(solver->solve(*qp, *sol), Status::success);
   const int cold = solver->stats().iterations;

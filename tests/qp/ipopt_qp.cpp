@@ -2,6 +2,7 @@
 
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
+#include <vector>
 
 namespace ocpgen::qp::test {
 namespace {
@@ -9,17 +10,25 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
-// Dense TNLP: every entry of G and of the lower triangle of H is a structural nonzero.
-class DenseQpNlp : public Ipopt::TNLP {
+// TNLP over the structural nonzeros of G and of the lower triangle of H (the data are constant, so
+// the patterns are taken once; dense patterns made MUMPS take a minute on the aircraft QPs).
+class SparseQpNlp : public Ipopt::TNLP {
  public:
-  DenseQpNlp(const FullSpaceQp& qp, IpoptQpResult& out) : qp_(qp), out_(out) {}
+  SparseQpNlp(const FullSpaceQp& qp, IpoptQpResult& out) : qp_(qp), out_(out) {
+    for (Index i = 0; i < qp.G.rows(); ++i)
+      for (Index j = 0; j < qp.G.cols(); ++j)
+        if (qp.G(i, j) != 0.0) jac_.push_back({i, j});
+    for (Index i = 0; i < qp.H.rows(); ++i)
+      for (Index j = 0; j <= i; ++j)
+        if (qp.H(i, j) != 0.0) hess_.push_back({i, j});
+  }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
                     IndexStyleEnum& style) override {
     n = static_cast<Index>(qp_.c.size());
     m = static_cast<Index>(qp_.gl.size());
-    nnz_jac = n * m;
-    nnz_h = n * (n + 1) / 2;
+    nnz_jac = static_cast<Index>(jac_.size());
+    nnz_h = static_cast<Index>(hess_.size());
     style = C_STYLE;
     return true;
   }
@@ -46,31 +55,22 @@ class DenseQpNlp : public Ipopt::TNLP {
     Eigen::Map<Eigen::VectorXd>(g, m) = qp_.G * Eigen::Map<const Eigen::VectorXd>(x, n);
     return true;
   }
-  bool eval_jac_g(Index n, const Number*, bool, Index m, Index, Index* row, Index* col,
+  bool eval_jac_g(Index, const Number*, bool, Index, Index, Index* row, Index* col,
                   Number* values) override {
-    Index e = 0;
-    for (Index i = 0; i < m; ++i)
-      for (Index j = 0; j < n; ++j, ++e) {
-        if (values) values[e] = qp_.G(i, j);
-        else row[e] = i, col[e] = j;
-      }
+    fill(jac_, qp_.G, 1.0, row, col, values);
     return true;
   }
-  bool eval_h(Index n, const Number*, bool, Number obj_factor, Index, const Number*, bool, Index,
+  bool eval_h(Index, const Number*, bool, Number obj_factor, Index, const Number*, bool, Index,
               Index* row, Index* col, Number* values) override {
-    Index e = 0;
-    for (Index i = 0; i < n; ++i)
-      for (Index j = 0; j <= i; ++j, ++e) {
-        if (values) values[e] = obj_factor * qp_.H(i, j);
-        else row[e] = i, col[e] = j;
-      }
+    fill(hess_, qp_.H, obj_factor, row, col, values);
     return true;
   }
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number* zl,
                          const Number* zu, Index m, const Number*, const Number* lambda,
                          Number obj, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
-    out_.solved = status == Ipopt::SUCCESS;
+    // an acceptable point meets the tight acceptable_* tolerances set in solve_with_ipopt
+    out_.solved = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
     out_.z = Eigen::Map<const Eigen::VectorXd>(x, n);
     out_.z_lower = Eigen::Map<const Eigen::VectorXd>(zl, n);
     out_.z_upper = Eigen::Map<const Eigen::VectorXd>(zu, n);
@@ -79,15 +79,27 @@ class DenseQpNlp : public Ipopt::TNLP {
   }
 
  private:
+  struct Entry {
+    Index row, col;
+  };
+  static void fill(const std::vector<Entry>& pattern, const Eigen::MatrixXd& m, double factor,
+                   Index* row, Index* col, Number* values) {
+    for (std::size_t e = 0; e < pattern.size(); ++e) {
+      if (values) values[e] = factor * m(pattern[e].row, pattern[e].col);
+      else row[e] = pattern[e].row, col[e] = pattern[e].col;
+    }
+  }
+
   const FullSpaceQp& qp_;
   IpoptQpResult& out_;
+  std::vector<Entry> jac_, hess_;
 };
 
 }  // namespace
 
 IpoptQpResult solve_with_ipopt(const FullSpaceQp& qp) {
   IpoptQpResult result;
-  Ipopt::SmartPtr<Ipopt::TNLP> nlp = new DenseQpNlp(qp, result);
+  Ipopt::SmartPtr<Ipopt::TNLP> nlp = new SparseQpNlp(qp, result);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");
@@ -95,6 +107,12 @@ IpoptQpResult solve_with_ipopt(const FullSpaceQp& qp) {
   app->Options()->SetNumericValue("constr_viol_tol", 1e-12);
   app->Options()->SetNumericValue("dual_inf_tol", 1e-12);
   app->Options()->SetNumericValue("compl_inf_tol", 1e-12);
+  // Ipopt's own 1e-12 is out of reach when the multipliers are 1e4 (aircraft U-turn): accept a
+  // point that stalls at these, still far tighter than the comparisons made with it
+  app->Options()->SetNumericValue("acceptable_tol", 1e-10);
+  app->Options()->SetNumericValue("acceptable_constr_viol_tol", 1e-10);
+  app->Options()->SetNumericValue("acceptable_dual_inf_tol", 1e-8);
+  app->Options()->SetNumericValue("acceptable_compl_inf_tol", 1e-10);
   app->Options()->SetNumericValue("bound_relax_factor", 0.0);  // exact bounds, for 1e-8 objectives
   app->Options()->SetStringValue("hessian_constant", "yes");
   app->Options()->SetStringValue("jac_c_constant", "yes");

@@ -6,7 +6,7 @@
 //   G(K, x) = k_i - f(x + h sum_l a_il k_l, u) = 0,   dG/dK = I - h [a_il fx(X_i)]   (the
 //   "collocation
 // matrix"). Newton uses a fixed number of simplified iterations (M::newton_iterations) started from
-// the previous call's stage values. After the iterations the collocation matrix is rebuilt at the
+// the previous call's stage values (cold: from K = 0). After the iterations the collocation matrix is rebuilt at the
 // final stages and factorised once; that one LU gives the IFT sensitivities of this step,
 //   dK/d(x0,u) = (dG/dK)^-1 [fx(X_i) Sx, fx(X_i) Su + fu(X_i)],
 // and serves as the simplified-Newton matrix of the next step (Quirynen et al., "Autogenerating
@@ -57,10 +57,10 @@ class Collocation {
     bool contracting = true;
     for (int step = 0; step < steps; ++step) {
       StageVector K(warm.K.data() + step * nK);
-      if (!warm.valid) {
-        M::ode(xk_.data(), u, p, f_.data());
-        for (int i = 0; i < s; ++i) K.template segment<nx>(i * nx) = f_;
-      }
+      // Cold start from K = 0 (every stage point at x_k): the first simplified-Newton step is then
+      // one linearly implicit step, which damps the stiff modes. K_i = f(x_k) puts the stages many
+      // roll time constants away and the iteration diverges (docs/integrators.md).
+      if (!warm.valid) K.setZero();
       if (step == 0) factorise_at(K, u, p);
       double first = 0.0, last = 0.0;
       for (int it = 0; it < M::newton_iterations; ++it) {

@@ -14,6 +14,10 @@ bool no_nan(const V& v) noexcept {
   return !v.hasNaN();
 }
 template <class V>
+double max_abs(const V& v) noexcept {
+  return v.size() == 0 ? 0.0 : v.cwiseAbs().maxCoeff();
+}
+template <class V>
 bool indices_in(const V& idx, int n) noexcept {
   for (int i = 0; i < idx.size(); ++i)
     if (idx(i) < 0 || idx(i) >= n) return false;
@@ -71,6 +75,20 @@ void RiccatiIpm<dm>::make_safe(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noex
   sol.objective = 0.0;
 }
 
+// Every solve starts from zeroed workspace: a failed call (inf or NaN in a step, a stale second-order
+// term) must leave nothing that the next call could read.
+template <Dims dm>
+void RiccatiIpm<dm>::clear_workspace() noexcept {
+  for (auto* a : {&x_, &gx_, &p_, &dx_}) for (auto& v : *a) v.setZero();
+  for (auto* a : {&pi_, &e_, &pi_new_}) for (auto& v : *a) v.setZero();
+  for (auto* a : {&u_, &gu_, &kff_, &du_}) for (auto& v : *a) v.setZero();
+  for (auto& m : P_) m.setZero();
+  for (auto& m : K_) m.setZero();
+  for (auto& f : Rbar_) f.compute(Mat<nu, nu>::Identity());
+  for (auto& in : ineq_) in.clear_workspace();
+  ineqN_.clear_workspace();
+}
+
 template <Dims dm>
 bool RiccatiIpm<dm>::load(const OcpQp<dm>& qp) noexcept {
   bool consistent = true;
@@ -95,6 +113,12 @@ bool RiccatiIpm<dm>::load(const OcpQp<dm>& qp) noexcept {
                consistent;
   n_ineq_ = ineqN_.count();
   for (int k = 0; k < N; ++k) n_ineq_ += ineq_[k].count();
+  double g = detail::max_abs(qp.q[N]);
+  g = std::max({g, detail::max_abs(qp.zlN), detail::max_abs(qp.zuN)});
+  for (int k = 0; k < N; ++k)
+    g = std::max({g, detail::max_abs(qp.q[k]), detail::max_abs(qp.r[k]), detail::max_abs(qp.zl[k]),
+                  detail::max_abs(qp.zu[k])});
+  linear_cost_norm_ = g;
   return consistent;
 }
 
@@ -193,7 +217,10 @@ void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
   }
   double comp_sum = ineqN_.complementarity_sum();
   for (int k = 0; k < N; ++k) comp_sum += ineq_[k].complementarity_sum();
+  double scale = std::max({1.0, linear_cost_norm_, ineqN_.dual_max()});
+  for (int k = 0; k < N; ++k) scale = std::max({scale, pi_[k].cwiseAbs().maxCoeff(), ineq_[k].dual_max()});
   stats_.res_stat = stat;
+  stats_.stat_scale = scale;
   stats_.res_eq = eq;
   stats_.res_ineq = ineq;
   stats_.res_comp = comp;
@@ -378,6 +405,7 @@ Status RiccatiIpm<dm>::solve(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexce
     stats_.status = s;
     return s;
   };
+  clear_workspace();
   if (!data_finite(qp)) return fail(Status::nonfinite_input);
   if (!load(qp)) return fail(Status::infeasible);
   if (options_.warm_start) make_safe(qp, sol);
@@ -387,7 +415,7 @@ Status RiccatiIpm<dm>::solve(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexce
   for (int it = 0;; ++it) {
     evaluate_residuals(qp);
     stats_.iterations = it;
-    if (stats_.res_stat <= options_.tol_stat && stats_.res_eq <= options_.tol_eq &&
+    if (stats_.res_stat <= options_.tol_stat * stats_.stat_scale && stats_.res_eq <= options_.tol_eq &&
         stats_.res_ineq <= options_.tol_ineq && stats_.res_comp <= options_.tol_comp) {
       status = Status::success;
       break;
@@ -409,14 +437,17 @@ Status RiccatiIpm<dm>::solve(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexce
     const double alpha_aff = std::min(1.0, max_step());
     const double mu_aff = n_ineq_ > 0.0 ? complementarity_after(alpha_aff) / n_ineq_ : 0.0;
     const double ratio = mu > 0.0 ? mu_aff / mu : 0.0;
-    const double sigma = std::clamp(ratio * ratio * ratio, 0.0, 1.0);
+    // Mehrotra's centring, with a floor: driving mu far below tol_comp only makes lam / t explode
+    // (ill-conditioned Riccati factors) while the stationarity residual has nothing left to gain.
+    const double sigma_mu =
+        std::max(std::clamp(ratio * ratio * ratio, 0.0, 1.0) * mu, 0.1 * options_.tol_comp);
     // centring-corrector step with the same factorisation
     for (auto& in : ineq_) {
       in.store_second_order_term();
-      in.linearise(sigma * mu, true);
+      in.linearise(sigma_mu, true);
     }
     ineqN_.store_second_order_term();
-    ineqN_.linearise(sigma * mu, true);
+    ineqN_.linearise(sigma_mu, true);
     solve_newton(qp);
     if (!step_finite()) {
       status = Status::numerical_failure;

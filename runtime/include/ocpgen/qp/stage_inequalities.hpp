@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 namespace ocpgen::qp {
 
@@ -68,6 +69,17 @@ struct StageInequalities {
       if (!soft && ml(i) * mu(i) != 0.0 && lb(i) > ub(i)) consistent = false;
     }
     return consistent;
+  }
+
+  // Zeroes every iterate and workspace quantity, so that no value of an earlier (possibly failed)
+  // solve can reach this one.
+  void clear_workspace() noexcept {
+    for (VecC* v : {&tl, &tu, &laml, &lamu, &rgl, &rgu, &rcl, &rcu, &Wl, &Wu, &rhol, &rhou, &w,
+                    &gamma, &dtl, &dtu, &dlaml, &dlamu, &corrl, &corru})
+      v->setZero();
+    for (VecS* v : {&sl, &su, &lamsl, &lamsu, &rsl, &rsu, &rcsl, &rcsu, &Wsl, &Wsu, &rhosl, &rhosu,
+                    &dl, &du, &dsl, &dsu, &dlamsl, &dlamsu, &corrsl, &corrsu})
+      v->setZero();
   }
 
   double count() const noexcept { return ml.sum() + mu.sum() + msl.sum() + msu.sum(); }
@@ -136,12 +148,18 @@ struct StageInequalities {
 
   // Builds w and gamma for target complementarity sigma_mu; with `corrector`, adds Mehrotra's
   // second-order term (Mehrotra 1992; Nocedal & Wright eq. 14.35).
+  // The predictor never reads the second-order term (0 * a stale inf would be NaN).
   void linearise(double sigma_mu, bool corrector) noexcept {
-    const double c2 = corrector ? 1.0 : 0.0;
-    rcl = ml.cwiseProduct(laml.cwiseProduct(tl) + c2 * corrl - VecC::Constant(sigma_mu));
-    rcu = mu.cwiseProduct(lamu.cwiseProduct(tu) + c2 * corru - VecC::Constant(sigma_mu));
-    rcsl = msl.cwiseProduct(lamsl.cwiseProduct(sl) + c2 * corrsl - VecS::Constant(sigma_mu));
-    rcsu = msu.cwiseProduct(lamsu.cwiseProduct(su) + c2 * corrsu - VecS::Constant(sigma_mu));
+    rcl = ml.cwiseProduct(laml.cwiseProduct(tl) - VecC::Constant(sigma_mu));
+    rcu = mu.cwiseProduct(lamu.cwiseProduct(tu) - VecC::Constant(sigma_mu));
+    rcsl = msl.cwiseProduct(lamsl.cwiseProduct(sl) - VecS::Constant(sigma_mu));
+    rcsu = msu.cwiseProduct(lamsu.cwiseProduct(su) - VecS::Constant(sigma_mu));
+    if (corrector) {
+      rcl += ml.cwiseProduct(corrl);
+      rcu += mu.cwiseProduct(corru);
+      rcsl += msl.cwiseProduct(corrsl);
+      rcsu += msu.cwiseProduct(corrsu);
+    }
     Wl = ml.cwiseProduct(laml.cwiseQuotient(tl));
     Wu = mu.cwiseProduct(lamu.cwiseQuotient(tu));
     Wsl = msl.cwiseProduct(lamsl.cwiseQuotient(sl));

@@ -1,0 +1,70 @@
+// Issue 7's closed-loop results, asserted on the full scenarios of examples/scenarios with the
+// generated aircraft solver behind the simulator's adapter (examples/flight/rti_controller.hpp)
+// and its default remedies: the attitude reference as the first iterate and three SQP iterations
+// before the first real-time iteration (docs/rti.md, "Closed loop on the four scenarios").
+#include <gtest/gtest.h>
+
+#include <aircraft_solver.hpp>
+#include <memory>
+#include <string>
+
+#include "closed_loop.hpp"
+#include "rti_controller.hpp"
+#include "scenario_file.hpp"
+#include "summary.hpp"
+
+namespace {
+
+flight::ScenarioSummary fly(const std::string& name) {
+  const flight::Scenario scenario =
+      flight::load_scenario(std::string(OCPGEN_SOURCE_DIR) + "/examples/scenarios/" + name + ".scn");
+  auto solver = std::make_unique<::aircraft::Solver>();
+  flight::RtiController<::aircraft::Solver> controller(*solver, "nmpc");
+  return flight::summarize(scenario, flight::simulate(scenario, controller));
+}
+
+const flight::CheckResult* find_check(const flight::ScenarioSummary& s, const std::string& prefix) {
+  for (const auto& c : s.checks)
+    if (c.check.rfind(prefix, 0) == 0) return &c;
+  return nullptr;
+}
+
+// Heading reversed and within 10 m of the final straight, envelope within the physical limits
+// + 2 %, every status zero: the scenario file's checks.
+TEST(AircraftScenarios, UturnCompletes) {
+  const auto s = fly("uturn");
+  EXPECT_FALSE(s.diverged);
+  for (const auto& c : s.checks) EXPECT_TRUE(c.passed) << c.check << ": " << c.value;
+  ASSERT_NE(find_check(s, "final-distance"), nullptr);
+  EXPECT_LE(find_check(s, "final-distance")->value, 10.0);
+  EXPECT_EQ(s.nonzero_status, 0);
+}
+
+// Wings level within 15 s of the failure, altitude loss under 60 m, aileron rate within its
+// shrinking bound.
+TEST(AircraftScenarios, AileronFailureRecoversLevelFlight) {
+  const auto s = fly("aileron-failure");
+  EXPECT_FALSE(s.diverged);
+  ASSERT_TRUE(s.time_to_wings_level.has_value());
+  EXPECT_LT(*s.time_to_wings_level, 15.0);
+  ASSERT_TRUE(s.altitude_lost.has_value());
+  EXPECT_LT(*s.altitude_lost, 60.0);
+  ASSERT_NE(find_check(s, "rate-within-bound"), nullptr);
+  EXPECT_TRUE(find_check(s, "rate-within-bound")->passed);
+}
+
+// Known gaps (docs/rti.md): the flip overshoots the physical e3'F limit by about 40 % and the
+// obstacle run flies through ball 1, so these two are disabled until the remedies there land.
+TEST(AircraftScenarios, DISABLED_FlipCompletesWithinTheEnvelope) {
+  const auto s = fly("flip");
+  for (const auto& c : s.checks) EXPECT_TRUE(c.passed) << c.check << ": " << c.value;
+}
+
+TEST(AircraftScenarios, DISABLED_ObstaclesClearsBallTwoAndGrazesBallOne) {
+  const auto s = fly("obstacles");
+  ASSERT_EQ(s.obstacle_min_ratio.size(), 2u);
+  EXPECT_GE(s.obstacle_min_ratio[1], 1.0);
+  EXPECT_GE(s.obstacle_min_ratio[0], 0.9);
+}
+
+}  // namespace

@@ -1,0 +1,264 @@
+// The project's acceptance tests for correctness on the aircraft (issue 6): Ipopt's derivative
+// checker accepts the exact first derivatives of the aircraft NLP, and the generated solver's full
+// SQP converges to Ipopt's optimum in four situations of shared/spec/scenarios.md, with the runtime
+// data the simulator gives the controller (examples/flight/runtime_data.hpp): straight flight from
+// a perturbed trim, the U-turn (envelope rows beyond their backed-off limits), an obstacle on the
+// path, and the aileron failure (du_max[0] down to 0.5 deg/s in a steep turn).
+#include <gtest/gtest.h>
+
+#include <aircraft_solver.hpp>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "agreement.hpp"
+#include "ocpgen_reference/converged_integration.hpp"
+#include "runtime_data.hpp"
+#include "scenario_file.hpp"
+#include "trim.hpp"
+
+namespace {
+
+using Model = ::aircraft::Model;
+using State = std::array<double, Model::nx>;
+namespace ref = ocpgen::reference;
+namespace idx = flight::idx;
+using agreement::Standing;
+
+// Row numbers of h in models/aircraft.ocp's order.
+constexpr int first_envelope_row = 1, envelope_rows = 7, first_obstacle_row = 8;
+
+flight::Scenario load(const std::string& name) {
+  return flight::load_scenario(std::string(OCPGEN_SOURCE_DIR) + "/examples/scenarios/" + name + ".scn");
+}
+
+// The simulator's runtime data for `now` (node k at now + k dt), and the same data written into
+// the parameter vectors exactly as its RTI controller writes them into the generated solver
+// (examples/flight/rti_controller.hpp).
+struct RuntimeData {
+  flight::Horizon horizon;
+  ref::Parameters<Model> p;
+};
+
+RuntimeData runtime_data_at(const flight::Scenario& scenario, double now) {
+  RuntimeData out{flight::RuntimeData(scenario).horizon(now), ref::Parameters<Model>(Model::N + 1)};
+  auto solver = std::make_unique<::aircraft::Solver>();
+  for (int k = 0; k <= Model::N; ++k) {
+    const flight::NodeData& d = out.horizon[k];
+    solver->set_x_ref(k, d.x_ref);
+    solver->set_u_ref(k, d.u_ref);
+    solver->set_Q(k, d.Q);
+    solver->set_R(k, d.R);
+    solver->set_Q_N(k, d.Q_N);
+    if (d.Qbeta) solver->set_Qbeta(k, *d.Qbeta);
+    if (d.W_env_l1) solver->set_W_env_l1(k, *d.W_env_l1);
+    if (d.W_env_l2) solver->set_W_env_l2(k, *d.W_env_l2);
+    if (d.W_obs_l1) solver->set_W_obs_l1(k, *d.W_obs_l1);
+    if (d.W_obs_l2) solver->set_W_obs_l2(k, *d.W_obs_l2);
+    solver->set_du_max(k, d.du_max);
+    solver->set_obstacle_center(k, d.obstacle_center);
+    solver->set_obstacle_radius(k, d.obstacle_radius);
+    solver->set_obstacle_active(k, d.obstacle_active);
+    solver->set_wind(k, d.wind);
+  }
+  for (int k = 0; k <= Model::N; ++k) out.p[k] = solver->parameters(k);
+  return out;
+}
+
+// The 50 m/s trim banked by `bank` (rad, positive: left wing down) and turned to `heading` (rad,
+// counter-clockwise about z) at `position`, with the coordinated turn rate g tan(bank) / V.
+State banked_trim(const flight::Trim& trim, const std::array<double, 3>& position, double heading, double bank) {
+  State x = trim.state;
+  const auto yaw = [heading](const double* a, double* out) {
+    const double c = std::cos(heading), s = std::sin(heading);
+    const double a0 = a[0], a1 = a[1];
+    out[0] = c * a0 - s * a1;
+    out[1] = s * a0 + c * a1;
+    out[2] = a[2];
+  };
+  for (int i = 0; i < 3; ++i) x[idx::p + i] = position[i];
+  // Bank first (about the body's forward axis), then heading.
+  const double cb = std::cos(bank), sb = std::sin(bank);
+  std::array<double, 3> e2{}, e3{};
+  for (int i = 0; i < 3; ++i) {
+    e2[i] = cb * trim.state[idx::e2 + i] - sb * trim.state[idx::e3 + i];
+    e3[i] = sb * trim.state[idx::e2 + i] + cb * trim.state[idx::e3 + i];
+  }
+  yaw(&trim.state[idx::v], &x[idx::v]);
+  yaw(&trim.state[idx::e1], &x[idx::e1]);
+  yaw(e2.data(), &x[idx::e2]);
+  yaw(e3.data(), &x[idx::e3]);
+  // Turn rate about the vertical, in body axes: omega_body = R' (0, 0, r).
+  const double r = 9.81 * std::tan(bank) / trim.airspeed;
+  for (int i = 0; i < 3; ++i) {
+    x[idx::omega + i] = r * (i == 0 ? x[idx::e1 + 2] : (i == 1 ? x[idx::e2 + 2] : x[idx::e3 + 2]));
+  }
+  return x;
+}
+
+// The guess: x0 flown forward by the model with the trim controls (surfaces still, trim thrust),
+// a trajectory the integrator can follow from any reasonable x0.
+ref::Guess<Model> flown_guess(const State& x0, const ref::Parameters<Model>& p, const flight::Trim& trim) {
+  ref::Guess<Model> g = ref::constant_guess<Model>(x0);
+  ocpgen::Integrator<Model> integrator;
+  for (int k = 0; k < Model::N; ++k) {
+    g.u[k] = trim.control;
+    const ocpgen::Status s = ref::integrate_converged<Model>(integrator, g.x[k].data(), g.u[k].data(), p[k].data(),
+                                                             g.x[k + 1].data(), nullptr, nullptr);
+    EXPECT_EQ(s, ocpgen::Status::success) << "the guess cannot be flown at interval " << k;
+  }
+  return g;
+}
+
+// The reference of every node as the guess (actuator states and controls at trim), x0 at node 0:
+// a point of small cost, so the checker's forward differences of f are not lost to rounding
+// (their error is about 2e-16 |f| / 1e-8).
+ref::Guess<Model> reference_guess(const State& x0, const RuntimeData& data, const flight::Trim& trim) {
+  ref::Guess<Model> g = ref::constant_guess<Model>(x0);
+  for (int k = 1; k <= Model::N; ++k) {
+    for (int i = 0; i < idx::u1; ++i) g.x[k][i] = data.horizon[k].x_ref[i];
+    for (int i = idx::u1; i < Model::nx; ++i) g.x[k][i] = trim.state[i];
+  }
+  for (int k = 0; k < Model::N; ++k) g.u[k] = trim.control;
+  return g;
+}
+
+struct Case {
+  State x0;
+  ref::Parameters<Model> p;
+  ref::Guess<Model> guess;
+};
+
+Case make_case(const flight::Scenario& scenario, double now, const State& x0, const flight::Trim& trim) {
+  const RuntimeData data = runtime_data_at(scenario, now);
+  return {x0, data.p, flown_guess(x0, data.p, trim)};
+}
+
+// All three obstacle slots in use, near x0 (p0): the unused slots' default centre 1e5 m away
+// gives obstacle rows near 1e10 whose forward differences are rounding, not derivatives.
+flight::Scenario with_obstacles_near(flight::Scenario s, const std::array<double, 3>& p0) {
+  s.obstacles.clear();
+  for (int j = 0; j < flight::max_obstacles; ++j)
+    s.obstacles.push_back({{p0[0] + 80.0 + 40.0 * j, p0[1] + 15.0 * (j - 1), p0[2] + 5.0}, 20.0, 0.0});
+  return s;
+}
+
+struct Outcome {
+  ref::Solution<Model> ipopt;
+  std::vector<agreement::Row> rows;  // Ipopt's active set
+};
+
+// Solves the case with Ipopt and SQP from the same guess and asserts the acceptance criteria.
+Outcome expect_sqp_reaches_ipopt(const Case& c, const char* label) {
+  Outcome out;
+  out.ipopt = ref::solve<Model>(c.x0, c.p, c.guess, agreement::ipopt_options());
+  EXPECT_TRUE(out.ipopt.converged) << label << ": Ipopt " << out.ipopt.status_name;
+  ocpgen::Status status{};
+  const auto sqp = agreement::sqp_from<Model>(c.x0, c.p, c.guess, status);
+  EXPECT_EQ(status, ocpgen::Status::success)
+      << label << ": SQP status " << static_cast<int>(status) << " after " << sqp->stats().sqp_iterations
+      << " iterations, KKT residual " << sqp->stats().kkt_residual;
+  const auto a = agreement::trajectory_of(out.ipopt);
+  const auto b = agreement::trajectory_of(*sqp);
+  const agreement::Comparison d = agreement::compare<Model>(a, b, c.p);
+  std::printf("%s: Ipopt %d iterations %.3f s CPU, f = %.12g; SQP %d iterations; primal %.2e, objective %.2e, "
+              "%d active rows, %zu differ\n",
+              label, out.ipopt.iterations, out.ipopt.cpu_time, out.ipopt.objective, sqp->stats().sqp_iterations,
+              d.primal, d.objective, d.active_rows, d.active_set_differences.size());
+  EXPECT_NEAR(agreement::objective(a, c.p), out.ipopt.objective, 1e-8 * std::abs(out.ipopt.objective))
+      << "the test's objective is not Ipopt's";
+  EXPECT_LT(d.primal, 1e-6) << label;
+  EXPECT_LT(d.objective, 1e-8) << label;
+  for (std::size_t i = 0; i < std::min<std::size_t>(d.active_set_differences.size(), 10); ++i)
+    ADD_FAILURE() << label << ": " << d.active_set_differences[i];
+  out.rows = agreement::active_set(a, c.p);
+  return out;
+}
+
+int rows_beyond(const std::vector<agreement::Row>& rows, int first, int count) {
+  int n = 0;
+  for (int i = first; i < first + count; ++i)
+    n += agreement::count(rows, true, i, Standing::above) + agreement::count(rows, true, i, Standing::below);
+  return n;
+}
+
+class AircraftAgainstIpopt : public testing::Test {
+ protected:
+  static void SetUpTestSuite() { trim_ = new flight::Trim(flight::wings_level_trim(50.0)); }
+  static void TearDownTestSuite() { delete trim_; }
+  static const flight::Trim& trim() { return *trim_; }
+  static flight::Trim* trim_;
+};
+flight::Trim* AircraftAgainstIpopt::trim_ = nullptr;
+
+flight::Scenario straight_scenario() {
+  flight::Scenario s;
+  s.name = "straight";
+  s.duration = 30.0;
+  s.airspeed = 50.0;
+  s.path.add_line(2000.0, s.airspeed);
+  return s;
+}
+
+// At trim on the straight reference, and 1 s into the U-turn's arc on its banked reference.
+TEST_F(AircraftAgainstIpopt, DerivativeCheckerFindsNoErrorsAtTrimAndInABankedTurn) {
+  struct Point {
+    flight::Scenario scenario;
+    double now;
+  };
+  const Point points[] = {{with_obstacles_near(straight_scenario(), {0.0, 0.0, 0.0}), 0.0},
+                          {with_obstacles_near(load("uturn"), {346.0, 16.0, 0.0}), 7.0}};
+  for (const Point& point : points) {
+    const RuntimeData data = runtime_data_at(point.scenario, point.now);
+    State x0 = data.horizon[0].x_ref;
+    for (int i = idx::u1; i < Model::nx; ++i) x0[i] = trim().state[i];
+    const ref::DerivativeCheck check = ref::check_derivatives<Model>(x0, data.p, reference_guess(x0, data, trim()));
+    EXPECT_EQ(check.errors, 0) << point.scenario.name << "\n" << check.log;
+  }
+}
+
+TEST_F(AircraftAgainstIpopt, StraightFlightFromAPerturbedTrim) {
+  const State x0 = banked_trim(trim(), {0.0, -5.0, 3.0}, 0.05, 10.0 * M_PI / 180.0);
+  expect_sqp_reaches_ipopt(make_case(straight_scenario(), 0.0, x0, trim()), "straight");
+}
+
+// 1 s into the U-turn's arc (radius 75 m, centre (300, 75, 0)), banked 60 deg where the
+// reference asks for 74 deg (3.5 g): the envelope rows cannot all hold.
+TEST_F(AircraftAgainstIpopt, UTurnWithEnvelopeRowsBeyondTheirLimits) {
+  const double angle = 50.0 * 1.0 / 75.0;
+  const State x0 = banked_trim(trim(), {300.0 + 75.0 * std::sin(angle), 75.0 - 75.0 * std::cos(angle), 0.0}, angle,
+                               60.0 * M_PI / 180.0);
+  const Outcome out = expect_sqp_reaches_ipopt(make_case(load("uturn"), 7.0, x0, trim()), "uturn");
+  EXPECT_GT(rows_beyond(out.rows, first_envelope_row, envelope_rows), 0) << "no envelope slack is positive";
+}
+
+// Trim at x = 200 m, 2 s before the obstacle's front.
+State trim_at_200m(const flight::Trim& trim) {
+  State x = trim.state;
+  x[idx::p] = 200.0;
+  return x;
+}
+
+TEST_F(AircraftAgainstIpopt, ObstacleOnThePath) {
+  const Outcome out =
+      expect_sqp_reaches_ipopt(make_case(load("obstacles"), 4.0, trim_at_200m(trim()), trim()), "obstacle");
+  int binding = rows_beyond(out.rows, first_obstacle_row, 3);
+  for (int j = 0; j < 3; ++j) binding += agreement::count(out.rows, true, first_obstacle_row + j, Standing::at_lower);
+  EXPECT_GT(binding, 0) << "no obstacle row is active";
+}
+
+TEST_F(AircraftAgainstIpopt, AileronFailureInASteepTurn) {
+  // The failure scenario at its failure time: a left circle of radius 150 m (bank 59 deg), the
+  // aileron rate bound down to 0.5 deg/s, level flight with free heading asked for.
+  const flight::Scenario failure = load("aileron-failure");
+  const double t = 8.0, theta = 50.0 * t / 150.0;
+  const State x0 = banked_trim(trim(), {150.0 * std::sin(theta), 150.0 - 150.0 * std::cos(theta), 0.0}, theta,
+                               std::atan(50.0 * 50.0 / (9.81 * 150.0)));
+  ASSERT_LT(runtime_data_at(failure, t).horizon[0].du_max[0], 1.0);
+  const Outcome out = expect_sqp_reaches_ipopt(make_case(failure, t, x0, trim()), "aileron failure");
+  const int aileron_at_bound = agreement::count(out.rows, false, 0, Standing::at_lower) +
+                               agreement::count(out.rows, false, 0, Standing::at_upper);
+  EXPECT_GT(aileron_at_bound, 0) << "the aileron rate bound is never active";
+}
+
+}  // namespace

@@ -1,0 +1,129 @@
+// The acceptance tests of issue 6 on the second model, the cart-pole of models/cartpole.ocp
+// (generated at build time), so nothing is tuned to the aircraft alone: Ipopt's derivative
+// checker accepts the NLP's derivatives, and the generated solver's full SQP converges to Ipopt's
+// optimum when balancing near upright, swinging up with the force bound active, past the soft
+// rail limit, and with an obstacle over the upright pole tip.
+#include <gtest/gtest.h>
+
+#include <cartpole_solver.hpp>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "agreement.hpp"
+
+namespace {
+
+using Model = ::cartpole::Model;
+using State = std::array<double, Model::nx>;
+namespace ref = ocpgen::reference;
+using agreement::Standing;
+
+// Row numbers of h in models/cartpole.ocp's order.
+constexpr int rail_right_row = 1, first_tip_row = 3;
+
+// The parameter vectors of a generated solver after `configure` has set them by name.
+template <class Configure>
+ref::Parameters<Model> parameters(Configure configure) {
+  auto solver = std::make_unique<::cartpole::Solver>();
+  configure(*solver);
+  ref::Parameters<Model> p(Model::N + 1);
+  for (int k = 0; k <= Model::N; ++k) p[k] = solver->parameters(k);
+  return p;
+}
+
+ref::Parameters<Model> nominal() {
+  return parameters([](::cartpole::Solver&) {});
+}
+
+// x_k moving linearly from x0 to the upright at the origin, u_k = 0.
+ref::Guess<Model> straight_line_guess(const State& x0) {
+  ref::Guess<Model> g = ref::constant_guess<Model>(x0);
+  const State up{0.0, M_PI, 0.0, 0.0, 0.0};
+  for (int k = 0; k <= Model::N; ++k) {
+    const double s = static_cast<double>(k) / Model::N;
+    for (int i = 0; i < Model::nx; ++i) g.x[k][i] = (1.0 - s) * x0[i] + s * up[i];
+  }
+  return g;
+}
+
+struct Case {
+  State x0;
+  ref::Parameters<Model> p;
+};
+
+// Solves the case with Ipopt and SQP from the same guess and asserts the acceptance criteria;
+// returns Ipopt's active set.
+std::vector<agreement::Row> expect_sqp_reaches_ipopt(const Case& c, const char* label) {
+  const ref::Guess<Model> guess = straight_line_guess(c.x0);
+  const auto ipopt = ref::solve<Model>(c.x0, c.p, guess, agreement::ipopt_options());
+  EXPECT_TRUE(ipopt.converged) << label << ": Ipopt " << ipopt.status_name;
+  ocpgen::Status status{};
+  const auto sqp = agreement::sqp_from<Model>(c.x0, c.p, guess, status);
+  EXPECT_EQ(status, ocpgen::Status::success)
+      << label << ": SQP status " << static_cast<int>(status) << " after " << sqp->stats().sqp_iterations
+      << " iterations, KKT residual " << sqp->stats().kkt_residual;
+  const auto a = agreement::trajectory_of(ipopt);
+  const auto b = agreement::trajectory_of(*sqp);
+  const agreement::Comparison d = agreement::compare<Model>(a, b, c.p);
+  for (const agreement::Row& r : agreement::active_set(a, c.p)) {
+    if (r.standing != Standing::inside)
+      std::printf("  %s %d node %d %s\n", r.name.c_str(), r.index, r.node, agreement::name_of(r.standing));
+  }
+  std::printf("%s: Ipopt %d iterations %.3f s CPU, f = %.12g; SQP %d iterations; primal %.2e, objective %.2e, "
+              "%d active rows, %zu differ\n",
+              label, ipopt.iterations, ipopt.cpu_time, ipopt.objective, sqp->stats().sqp_iterations, d.primal,
+              d.objective, d.active_rows, d.active_set_differences.size());
+  EXPECT_NEAR(agreement::objective(a, c.p), ipopt.objective, 1e-8 * std::abs(ipopt.objective))
+      << "the test's objective is not Ipopt's";
+  EXPECT_LT(d.primal, 1e-6) << label;
+  EXPECT_LT(d.objective, 1e-8) << label;
+  for (const std::string& s : d.active_set_differences) ADD_FAILURE() << label << ": " << s;
+  return agreement::active_set(a, c.p);
+}
+
+// Obstacles near the pole tip at the check points: the default ones, 100 m away, give obstacle
+// rows near 1e6 whose forward differences lose ~1e-3 to rounding (not a derivative error).
+TEST(CartpoleAgainstIpopt, DerivativeCheckerFindsNoErrors) {
+  const auto p = parameters([](::cartpole::Solver& s) {
+    s.set_tip_obstacle_all({0.2, 0.8, 0.6, -0.5});
+    s.set_tip_active_all({1.0, 1.0});
+  });
+  const State hanging{0.0, 0.0, 0.0, 0.0, 0.0}, swinging{0.5, 1.5, 1.0, 4.0, 10.0};
+  for (const State& x0 : {hanging, swinging}) {
+    const ref::DerivativeCheck check = ref::check_derivatives<Model>(x0, p, straight_line_guess(x0));
+    EXPECT_EQ(check.errors, 0) << check.log;
+  }
+}
+
+TEST(CartpoleAgainstIpopt, BalanceNearUpright) {
+  expect_sqp_reaches_ipopt({{0.3, M_PI - 0.2, 0.0, 0.0, 0.0}, nominal()}, "balance");
+}
+
+TEST(CartpoleAgainstIpopt, SwingUpWithTheForceBoundActive) {
+  const auto weak = parameters([](::cartpole::Solver& s) { s.set_F_max_all(10.0); });  // N, 20 is never reached
+  const auto rows = expect_sqp_reaches_ipopt({{0.0, 0.0, 0.0, 0.0, 0.0}, weak}, "swing-up");
+  EXPECT_GT(agreement::count(rows, false, 4, Standing::at_lower) + agreement::count(rows, false, 4, Standing::at_upper),
+            0)
+      << "the force bound is never active";
+}
+
+TEST(CartpoleAgainstIpopt, PastTheSoftRailLimit) {
+  const auto rows = expect_sqp_reaches_ipopt({{1.9, M_PI, 1.0, 0.0, 0.0}, nominal()}, "rail");
+  EXPECT_GT(agreement::count(rows, true, rail_right_row, Standing::above), 0) << "no rail slack is positive";
+}
+
+TEST(CartpoleAgainstIpopt, ObstacleOverTheUprightTip) {
+  const auto p = parameters([](::cartpole::Solver& s) {
+    s.set_tip_obstacle_all({0.0, 0.8, 100.0, 100.0});  // on the upright tip at the origin
+    s.set_tip_radius_all({0.05, 0.1});
+    s.set_tip_active_all({1.0, 0.0});
+  });
+  const auto rows = expect_sqp_reaches_ipopt({{0.3, M_PI - 0.2, 0.0, 0.0, 0.0}, p}, "obstacle");
+  EXPECT_GT(agreement::count(rows, true, first_tip_row, Standing::at_lower) +
+                agreement::count(rows, true, first_tip_row, Standing::below),
+            0)
+      << "the obstacle row is never active";
+}
+
+}  // namespace
