@@ -10,7 +10,8 @@
 //
 // The first plan: the spec's known trap ("the rotation matrix leaves SO(3)") is an initial guess
 // far from the U-turn's first plan. RtiControllerOptions chooses how the first iterate is made
-// and whether a full SQP solve converges it before the first feedback (docs/rti.md, measured).
+// and whether a full SQP solve converges it before the first feedback, and again when the
+// obstacle flags change (a new obstacle is a new problem for the plan; docs/rti.md, measured).
 #include <algorithm>
 #include <chrono>
 #include <string>
@@ -32,6 +33,7 @@ enum class InitialGuess {
 struct RtiControllerOptions {
   InitialGuess initial_guess = InitialGuess::reference;
   int initial_sqp_iterations = 3;  // > 0: sqp(x0) with this many iterations before the first step
+  int event_sqp_iterations = 10;   // > 0: the same when the horizon's obstacle flags change
 };
 
 namespace detail {
@@ -53,7 +55,10 @@ class RtiController final : public Controller {
     if (first_) {
       initialise(x, horizon);
       first_ = false;
+    } else if (options_.event_sqp_iterations > 0 && horizon[N].obstacle_active != last_active_) {
+      run_sqp(x, options_.event_sqp_iterations);
     }
+    last_active_ = horizon[N].obstacle_active;
     using clock = std::chrono::steady_clock;
     ControlResult r;
     const auto t0 = clock::now();
@@ -99,12 +104,14 @@ class RtiController final : public Controller {
           break;
       }
     }
-    if (options_.initial_sqp_iterations > 0) {
-      const int saved = solver_.options().sqp_max_iterations;
-      solver_.options().sqp_max_iterations = options_.initial_sqp_iterations;
-      solver_.sqp(x);
-      solver_.options().sqp_max_iterations = saved;
-    }
+    if (options_.initial_sqp_iterations > 0) run_sqp(x, options_.initial_sqp_iterations);
+  }
+
+  void run_sqp(const State& x, int iterations) {
+    const int saved = solver_.options().sqp_max_iterations;
+    solver_.options().sqp_max_iterations = iterations;
+    solver_.sqp(x);
+    solver_.options().sqp_max_iterations = saved;
   }
 
   void set_node(int k, const NodeData& d) {
@@ -129,6 +136,7 @@ class RtiController final : public Controller {
   std::string name_;
   RtiControllerOptions options_;
   bool first_ = true;
+  std::array<double, max_obstacles> last_active_{};
 };
 
 }  // namespace flight

@@ -81,7 +81,7 @@ class Solver : public ocpgen::RtiSolver<Model> {
   void set_W_env_l2_all(const std::array<double, 7>& value) noexcept { W_env_l2_block::set_all(*this, value); }
   std::array<double, 7> W_env_l2(int k) const noexcept { return W_env_l2_block::get(*this, k); }
 
-  // W_obs_l1: vector of 3; obstacle slack weights, L1
+  // W_obs_l1: vector of 3; obstacle slack weights, L1 (100 flies through ball 1: docs/rti.md)
   using W_obs_l1_block = ocpgen::ParameterBlock<89, 3>;
   bool set_W_obs_l1(int k, const std::array<double, 3>& value) noexcept { return W_obs_l1_block::set(*this, k, value); }
   void set_W_obs_l1_all(const std::array<double, 3>& value) noexcept { W_obs_l1_block::set_all(*this, value); }

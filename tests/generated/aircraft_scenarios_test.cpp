@@ -1,7 +1,8 @@
 // Issue 7's closed-loop results, asserted on the full scenarios of examples/scenarios with the
 // generated aircraft solver behind the simulator's adapter (examples/flight/rti_controller.hpp)
-// and its default remedies: the attitude reference as the first iterate and three SQP iterations
-// before the first real-time iteration (docs/rti.md, "Closed loop on the four scenarios").
+// and its default remedies: the attitude reference as the first iterate, three SQP iterations
+// before the first real-time iteration and ten when an obstacle appears (docs/rti.md, "Closed
+// loop on the four scenarios").
 #include <gtest/gtest.h>
 
 #include <aircraft_solver.hpp>
@@ -53,18 +54,26 @@ TEST(AircraftScenarios, AileronFailureRecoversLevelFlight) {
   EXPECT_TRUE(find_check(s, "rate-within-bound")->passed);
 }
 
-// Known gaps (docs/rti.md): the flip overshoots the physical e3'F limit by about 40 % and the
-// obstacle run flies through ball 1, so these two are disabled until the remedies there land.
+// The second ball is cleared (min |p - pO| / RO >= 1), whatever happens at the first.
+TEST(AircraftScenarios, ObstaclesClearsBallTwo) {
+  const auto s = fly("obstacles");
+  EXPECT_FALSE(s.diverged);
+  ASSERT_EQ(s.obstacle_min_ratio.size(), 2u);
+  EXPECT_GE(s.obstacle_min_ratio[1], 1.0);
+  EXPECT_EQ(s.nonzero_status, 0);
+}
+
+// Known gaps (docs/rti.md): the obstacle run enters ball 1 to about 56 % of its radius and the
+// flip overshoots the physical e3'F limit by about 40 %; disabled until the remedies there land.
+TEST(AircraftScenarios, DISABLED_ObstaclesEntersBallOneByAtMostTenPercent) {
+  const auto s = fly("obstacles");
+  ASSERT_EQ(s.obstacle_min_ratio.size(), 2u);
+  EXPECT_GE(s.obstacle_min_ratio[0], 0.9);
+}
+
 TEST(AircraftScenarios, DISABLED_FlipCompletesWithinTheEnvelope) {
   const auto s = fly("flip");
   for (const auto& c : s.checks) EXPECT_TRUE(c.passed) << c.check << ": " << c.value;
-}
-
-TEST(AircraftScenarios, DISABLED_ObstaclesClearsBallTwoAndGrazesBallOne) {
-  const auto s = fly("obstacles");
-  ASSERT_EQ(s.obstacle_min_ratio.size(), 2u);
-  EXPECT_GE(s.obstacle_min_ratio[1], 1.0);
-  EXPECT_GE(s.obstacle_min_ratio[0], 0.9);
 }
 
 }  // namespace

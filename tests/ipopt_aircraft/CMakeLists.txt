@@ -12,7 +12,7 @@ if(TARGET ocpgen)
                      ${cartpole_dir}/cartpole_reference.cpp)
   add_custom_command(
     OUTPUT ${cartpole_files}
-    COMMAND ocpgen generate ${PROJECT_SOURCE_DIR}/models/cartpole.ocp -o ${cartpole_dir} > /dev/null
+    COMMAND ocpgen generate ${PROJECT_SOURCE_DIR}/models/cartpole.ocp -o ${cartpole_dir}
     DEPENDS ocpgen ${PROJECT_SOURCE_DIR}/models/cartpole.ocp
     COMMENT "Generating the cart-pole solver")
   add_custom_target(cartpole_generated DEPENDS ${cartpole_files})

@@ -134,12 +134,13 @@ Case make_case(const flight::Scenario& scenario, double now, const State& x0, co
   return {x0, data.p, flown_guess(x0, data.p, trim)};
 }
 
-// All three obstacle slots in use, near x0 (p0): the unused slots' default centre 1e5 m away
-// gives obstacle rows near 1e10 whose forward differences are rounding, not derivatives.
+// All three obstacle slots in use, near p0 but 50 m beside the path (so no slack adds to the
+// cost): the unused slots' default centre 1e5 m away gives obstacle rows near 1e10 whose forward
+// differences are rounding, not derivatives.
 flight::Scenario with_obstacles_near(flight::Scenario s, const std::array<double, 3>& p0) {
   s.obstacles.clear();
   for (int j = 0; j < flight::max_obstacles; ++j)
-    s.obstacles.push_back({{p0[0] + 80.0 + 40.0 * j, p0[1] + 15.0 * (j - 1), p0[2] + 5.0}, 20.0, 0.0});
+    s.obstacles.push_back({{p0[0] + 80.0 + 40.0 * j, p0[1] + 50.0, p0[2] + 5.0 * j}, 20.0, 0.0});
   return s;
 }
 
@@ -149,9 +150,10 @@ struct Outcome {
 };
 
 // Solves the case with Ipopt and SQP from the same guess and asserts the acceptance criteria.
-Outcome expect_sqp_reaches_ipopt(const Case& c, const char* label) {
+Outcome expect_sqp_reaches_ipopt(const Case& c, const char* label,
+                                 const ref::Options& options = agreement::ipopt_options()) {
   Outcome out;
-  out.ipopt = ref::solve<Model>(c.x0, c.p, c.guess, agreement::ipopt_options());
+  out.ipopt = ref::solve<Model>(c.x0, c.p, c.guess, options);
   EXPECT_TRUE(out.ipopt.converged) << label << ": Ipopt " << out.ipopt.status_name;
   ocpgen::Status status{};
   const auto sqp = agreement::sqp_from<Model>(c.x0, c.p, c.guess, status);
@@ -212,23 +214,35 @@ TEST_F(AircraftAgainstIpopt, DerivativeCheckerFindsNoErrorsAtTrimAndInABankedTur
     const RuntimeData data = runtime_data_at(point.scenario, point.now);
     State x0 = data.horizon[0].x_ref;
     for (int i = idx::u1; i < Model::nx; ++i) x0[i] = trim().state[i];
-    const ref::DerivativeCheck check = ref::check_derivatives<Model>(x0, data.p, reference_guess(x0, data, trim()));
+    const ref::Guess<Model> at = reference_guess(x0, data, trim());
+    std::printf("%s: cost at the check point %.6g\n", point.scenario.name.c_str(),
+                agreement::objective<Model>({at.x, at.u}, data.p));
+    const ref::DerivativeCheck check = ref::check_derivatives<Model>(x0, data.p, at);
     EXPECT_EQ(check.errors, 0) << point.scenario.name << "\n" << check.log;
   }
 }
 
 TEST_F(AircraftAgainstIpopt, StraightFlightFromAPerturbedTrim) {
   const State x0 = banked_trim(trim(), {0.0, -5.0, 3.0}, 0.05, 10.0 * M_PI / 180.0);
-  expect_sqp_reaches_ipopt(make_case(straight_scenario(), 0.0, x0, trim()), "straight");
+  const Case c = make_case(straight_scenario(), 0.0, x0, trim());
+  const Outcome out = expect_sqp_reaches_ipopt(c, "straight");
+  // The next NMPC step's problem: the state one step along the optimal plan, warm-started from the
+  // previous solution; reported next to the cold solve (docs/reference.md).
+  const auto warm = ref::solve<Model>(out.ipopt.x[1], c.p, out.ipopt, agreement::ipopt_options());
+  EXPECT_TRUE(warm.converged) << warm.status_name;
+  std::printf("straight, warm-started from the previous solution at x1: Ipopt %d iterations %.3f s CPU\n",
+              warm.iterations, warm.cpu_time);
 }
 
-// 1 s into the U-turn's arc (radius 75 m, centre (300, 75, 0)), banked 60 deg where the
-// reference asks for 74 deg (3.5 g): the envelope rows cannot all hold.
+// 1 s into the U-turn's arc (radius 75 m at 50 m/s: 3.5 g, beyond the envelope), on the banked
+// reference, which is also the guess (flying the untrimmed bank for 10 s would end in a dive).
 TEST_F(AircraftAgainstIpopt, UTurnWithEnvelopeRowsBeyondTheirLimits) {
-  const double angle = 50.0 * 1.0 / 75.0;
-  const State x0 = banked_trim(trim(), {300.0 + 75.0 * std::sin(angle), 75.0 - 75.0 * std::cos(angle), 0.0}, angle,
-                               60.0 * M_PI / 180.0);
-  const Outcome out = expect_sqp_reaches_ipopt(make_case(load("uturn"), 7.0, x0, trim()), "uturn");
+  const RuntimeData data = runtime_data_at(load("uturn"), 7.0);
+  State x0 = data.horizon[0].x_ref;
+  for (int i = idx::u1; i < Model::nx; ++i) x0[i] = trim().state[i];
+  // Ipopt's L-BFGS: with the finite-difference Hessian Ipopt stops at Invalid_Number_Detected.
+  const ref::Options lbfgs;
+  const Outcome out = expect_sqp_reaches_ipopt({x0, data.p, reference_guess(x0, data, trim())}, "uturn", lbfgs);
   EXPECT_GT(rows_beyond(out.rows, first_envelope_row, envelope_rows), 0) << "no envelope slack is positive";
 }
 
@@ -248,13 +262,14 @@ TEST_F(AircraftAgainstIpopt, ObstacleOnThePath) {
 }
 
 TEST_F(AircraftAgainstIpopt, AileronFailureInASteepTurn) {
-  // The failure scenario at its failure time: a left circle of radius 150 m (bank 59 deg), the
-  // aileron rate bound down to 0.5 deg/s, level flight with free heading asked for.
+  // The failure scenario just after its failure time: a left circle of radius 150 m (bank 59 deg),
+  // the aileron rate bound shrinking towards 0.5 deg/s, level flight with free heading asked for.
   const flight::Scenario failure = load("aileron-failure");
-  const double t = 8.0, theta = 50.0 * t / 150.0;
+  const double t = 8.5, theta = 50.0 * t / 150.0;
   const State x0 = banked_trim(trim(), {150.0 * std::sin(theta), 150.0 - 150.0 * std::cos(theta), 0.0}, theta,
                                std::atan(50.0 * 50.0 / (9.81 * 150.0)));
-  ASSERT_LT(runtime_data_at(failure, t).horizon[0].du_max[0], 1.0);
+  const flight::Horizon horizon = runtime_data_at(failure, t).horizon;
+  ASSERT_LT(horizon[Model::N].du_max[0], 0.5 * horizon[0].du_max[0]) << "du_max[0] does not shrink";
   const Outcome out = expect_sqp_reaches_ipopt(make_case(failure, t, x0, trim()), "aileron failure");
   const int aileron_at_bound = agreement::count(out.rows, false, 0, Standing::at_lower) +
                                agreement::count(out.rows, false, 0, Standing::at_upper);

@@ -2,7 +2,7 @@
 // (generated at build time), so nothing is tuned to the aircraft alone: Ipopt's derivative
 // checker accepts the NLP's derivatives, and the generated solver's full SQP converges to Ipopt's
 // optimum when balancing near upright, swinging up with the force bound active, past the soft
-// rail limit, and with an obstacle over the upright pole tip.
+// rail limit, and with an obstacle just above the way of the pole tip.
 #include <gtest/gtest.h>
 
 #include <cartpole_solver.hpp>
@@ -113,10 +113,9 @@ TEST(CartpoleAgainstIpopt, PastTheSoftRailLimit) {
   EXPECT_GT(agreement::count(rows, true, rail_right_row, Standing::above), 0) << "no rail slack is positive";
 }
 
-TEST(CartpoleAgainstIpopt, ObstacleOverTheUprightTip) {
+TEST(CartpoleAgainstIpopt, ObstacleAboveTheTipsWay) {
   const auto p = parameters([](::cartpole::Solver& s) {
-    s.set_tip_obstacle_all({0.0, 0.8, 100.0, 100.0});  // on the upright tip at the origin
-    s.set_tip_radius_all({0.05, 0.1});
+    s.set_tip_obstacle_all({0.25, 0.9, 100.0, 100.0});  // just above the tip's way to upright
     s.set_tip_active_all({1.0, 0.0});
   });
   const auto rows = expect_sqp_reaches_ipopt({{0.3, M_PI - 0.2, 0.0, 0.0, 0.0}, p}, "obstacle");

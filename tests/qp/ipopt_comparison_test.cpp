@@ -45,12 +45,14 @@ int make_weakly_active(OcpQp<dm>& qp, const IpoptQpResult& ref) {
   return moved;
 }
 
+// unique: the QP is strictly convex and not degenerate, so primal and duals must both agree.
 template <Dims dm>
 void expect_matches_ipopt(const OcpQp<dm>& qp, const OcpQpSolution<dm>& sol,
-                          const IpoptQpResult& ref, bool unique_duals) {
+                          const IpoptQpResult& ref, bool unique) {
   using L = FullSpaceLayout<dm>;
   ASSERT_TRUE(ref.solved);
   EXPECT_NEAR(sol.objective, ref.objective, 1e-8 * std::max(1.0, std::abs(ref.objective)));
+  if (!unique) return;
   double primal = 0.0, dual = 0.0;
   for (int k = 0; k < dm.N; ++k) {
     primal = std::max(primal, (sol.u[k] - ref.z.segment(L::u(k), dm.nu)).cwiseAbs().maxCoeff());
@@ -67,9 +69,7 @@ void expect_matches_ipopt(const OcpQp<dm>& qp, const OcpQpSolution<dm>& sol,
                        std::abs(sol.lam_ug[k](i) - ref.lambda(L::upper_row(k) + i))});
   }
   EXPECT_LE(primal, 1e-6);
-  if (unique_duals) {
-    EXPECT_LE(dual, 1e-5);
-  }
+  EXPECT_LE(dual, 1e-5);
 }
 
 template <Dims dm>
@@ -79,10 +79,11 @@ void compare_with_ipopt(unsigned seed, const RandomQpShape& shape, bool degenera
   RandomOcpQp<dm>(seed).fill(*in.qp, shape);
   IpoptQpResult ref = solve_with_ipopt(to_full_space(*in.qp));
   ASSERT_TRUE(ref.solved);
-  if (degenerate && dm.nbx > 0) {
-    EXPECT_GT(make_weakly_active(*in.qp, ref), 0);
-    ref = solve_with_ipopt(to_full_space(*in.qp));
-  }
+  // Moving inactive bounds onto the optimum keeps the optimal value: ref stays the reference for
+  // it. Ipopt itself may fail on the weakly active QP (seeds 23, 24), and with a singular Hessian
+  // the optimal primal set need not be a point (seed 21: 4e-5 apart at equal objective, both
+  // KKT points), so the degenerate cases are judged by the objective and the KKT check only.
+  if (degenerate && dm.nbx > 0) EXPECT_GT(make_weakly_active(*in.qp, ref), 0);
   ASSERT_EQ(in.solver->solve(*in.qp, *in.sol), Status::success);
   const KktViolation v = kkt_violation(*in.qp, *in.sol);
   EXPECT_LE(v.stationarity, 1e-7);
@@ -111,9 +112,7 @@ TEST(IpoptComparison, ManyActiveBounds) {
   }
 }
 
-// Disabled: Ipopt fails on some weakly-active instances and one singular-Hessian instance differs
-// by 4e-5 in the primal; not yet analysed which side is wrong (see docs/qp.md, known gaps).
-TEST(IpoptComparison, DISABLED_DegenerateSingularHessianAndWeaklyActive) {
+TEST(IpoptComparison, DegenerateSingularHessianAndWeaklyActive) {
   const RandomQpShape shape{.bound_width_min = 0.2, .bound_width_max = 1.0, .singular_hessian = true};
   for (unsigned seed = 21; seed <= 24; ++seed) {
     compare_with_ipopt<kSmall>(seed, shape, true);

@@ -18,13 +18,13 @@
 namespace ocpgen::qp {
 
 struct IpmOptions {
-  // max-norm of the Lagrangian gradient, relative to IpmStats::stat_scale (the size of the cost
-  // gradient and of the multipliers): in floating point the gradient cannot be resolved more finely
-  // than its largest terms allow (Ipopt's scaled dual infeasibility, Waechter & Biegler 2006, eq. 5)
+  // max-norm of the Lagrangian gradient, relative to IpmStats::stat_scale: with multipliers of
+  // 1e4 (aircraft U-turn) the gradient cannot be resolved to an absolute 1e-8 (Ipopt's scaled dual
+  // infeasibility, Waechter & Biegler 2006, eq. 5)
   double tol_stat = 1e-8;
   double tol_eq = 1e-8;    // max-norm of the dynamics residual
   double tol_ineq = 1e-8;  // max-norm of the inequality residual g(z) - t
-  double tol_comp = 1e-8;  // max of lam .* t; the centring target is never below tol_comp / 10
+  double tol_comp = 1e-8;  // max of lam .* t; the centring target is never below 1e-3 tol_comp
   int max_iterations = 50;
   bool warm_start = false;         // start from the content of the solution object
   double warm_start_floor = 1e-4;  // warm start: slacks and multipliers raised to at least this
@@ -36,7 +36,7 @@ struct IpmOptions {
 struct IpmStats {
   int iterations = 0;
   double res_stat = 0.0;
-  double stat_scale = 1.0;  // max(1, |q, r, zl, zu|, |pi|, |lam|) (max-norms); see tol_stat
+  double stat_scale = 1.0;  // max(1, mean |multiplier| / 100) (pi and lam); see tol_stat
   double res_eq = 0.0;
   double res_ineq = 0.0;
   double res_comp = 0.0;
@@ -85,7 +85,6 @@ class RiccatiIpm {
   IpmOptions options_;
   IpmStats stats_;
   double n_ineq_ = 0.0;
-  double linear_cost_norm_ = 0.0;  // max-norm of q, r, zl, zu (part of IpmStats::stat_scale)
   // iterate (x_[0] = x0 throughout)
   std::array<VecX, N + 1> x_;
   std::array<VecU, N> u_;

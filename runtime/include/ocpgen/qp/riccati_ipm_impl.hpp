@@ -14,10 +14,6 @@ bool no_nan(const V& v) noexcept {
   return !v.hasNaN();
 }
 template <class V>
-double max_abs(const V& v) noexcept {
-  return v.size() == 0 ? 0.0 : v.cwiseAbs().maxCoeff();
-}
-template <class V>
 bool indices_in(const V& idx, int n) noexcept {
   for (int i = 0; i < idx.size(); ++i)
     if (idx(i) < 0 || idx(i) >= n) return false;
@@ -113,12 +109,6 @@ bool RiccatiIpm<dm>::load(const OcpQp<dm>& qp) noexcept {
                consistent;
   n_ineq_ = ineqN_.count();
   for (int k = 0; k < N; ++k) n_ineq_ += ineq_[k].count();
-  double g = detail::max_abs(qp.q[N]);
-  g = std::max({g, detail::max_abs(qp.zlN), detail::max_abs(qp.zuN)});
-  for (int k = 0; k < N; ++k)
-    g = std::max({g, detail::max_abs(qp.q[k]), detail::max_abs(qp.r[k]), detail::max_abs(qp.zl[k]),
-                  detail::max_abs(qp.zu[k])});
-  linear_cost_norm_ = g;
   return consistent;
 }
 
@@ -217,10 +207,11 @@ void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
   }
   double comp_sum = ineqN_.complementarity_sum();
   for (int k = 0; k < N; ++k) comp_sum += ineq_[k].complementarity_sum();
-  double scale = std::max({1.0, linear_cost_norm_, ineqN_.dual_max()});
-  for (int k = 0; k < N; ++k) scale = std::max({scale, pi_[k].cwiseAbs().maxCoeff(), ineq_[k].dual_max()});
+  // Ipopt's dual scaling s_d = max(100, mean |multiplier|) / 100 (Waechter & Biegler 2006, eq. 5)
+  double dual_sum = ineqN_.dual_sum();
+  for (int k = 0; k < N; ++k) dual_sum += pi_[k].cwiseAbs().sum() + ineq_[k].dual_sum();
   stats_.res_stat = stat;
-  stats_.stat_scale = scale;
+  stats_.stat_scale = std::max(1.0, dual_sum / (N * nx + n_ineq_) / 100.0);
   stats_.res_eq = eq;
   stats_.res_ineq = ineq;
   stats_.res_comp = comp;
@@ -440,7 +431,7 @@ Status RiccatiIpm<dm>::solve(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexce
     // Mehrotra's centring, with a floor: driving mu far below tol_comp only makes lam / t explode
     // (ill-conditioned Riccati factors) while the stationarity residual has nothing left to gain.
     const double sigma_mu =
-        std::max(std::clamp(ratio * ratio * ratio, 0.0, 1.0) * mu, 0.1 * options_.tol_comp);
+        std::max(std::clamp(ratio * ratio * ratio, 0.0, 1.0) * mu, 1e-3 * options_.tol_comp);
     // centring-corrector step with the same factorisation
     for (auto& in : ineq_) {
       in.store_second_order_term();

@@ -146,6 +146,10 @@ struct StageInequalities {
                     std::max(max_abs(lamsl), max_abs(lamsu)));
   }
 
+  double dual_sum() const noexcept {
+    return ml.dot(laml) + mu.dot(lamu) + msl.dot(lamsl) + msu.dot(lamsu);
+  }
+
   // Builds w and gamma for target complementarity sigma_mu; with `corrector`, adds Mehrotra's
   // second-order term (Mehrotra 1992; Nocedal & Wright eq. 14.35).
   // The predictor never reads the second-order term (0 * a stale inf would be NaN).
