@@ -12,8 +12,15 @@
 // far from the U-turn's first plan. RtiControllerOptions chooses how the first iterate is made
 // and whether a full SQP solve converges it before the first feedback, and again when the
 // obstacle flags change (a new obstacle is a new problem for the plan; docs/rti.md, measured).
+//
+// The obstacle event's guess: a ball on the path has, at nodes on the line through its centre,
+// a linearised constraint whose gradient is along the flight direction, so the QP brakes instead
+// of steering aside. Before the event SQP, each node's position guess inside an active inflated
+// ball is moved sideways (perpendicular to its velocity guess) out to the ball's surface; the NLP
+// is unchanged, only where its Newton iterations start (docs/rti.md, measured).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <string>
 #include <utility>
 
@@ -34,6 +41,7 @@ struct RtiControllerOptions {
   InitialGuess initial_guess = InitialGuess::reference;
   int initial_sqp_iterations = 3;  // > 0: sqp(x0) with this many iterations before the first step
   int event_sqp_iterations = 10;   // > 0: the same when the horizon's obstacle flags change
+  bool clear_obstacles_in_guess = true;  // before the event SQP: positions moved out of the balls
 };
 
 namespace detail {
@@ -56,6 +64,7 @@ class RtiController final : public Controller {
       initialise(x, horizon);
       first_ = false;
     } else if (options_.event_sqp_iterations > 0 && horizon[N].obstacle_active != last_active_) {
+      if (options_.clear_obstacles_in_guess) clear_obstacles_in_guess(horizon);
       run_sqp(x, options_.event_sqp_iterations);
     }
     last_active_ = horizon[N].obstacle_active;
@@ -105,6 +114,63 @@ class RtiController final : public Controller {
       }
     }
     if (options_.initial_sqp_iterations > 0) run_sqp(x, options_.initial_sqp_iterations);
+  }
+
+  // Node k's position guess p, velocity guess v, active inflated ball (c, R): with r = p - c split
+  // into a along v and a lateral part l, a guess with |r| < R goes to
+  // c + a + sqrt(R^2 - |a|^2) l / |l|, the surface point at the same distance along v.
+  // On the line through the centre (|l| < R / 5) the side is fixed instead: away from the other
+  // active centres, or the body's left (e2) when there are none, the same for every node.
+  void clear_obstacles_in_guess(const Horizon& horizon) {
+    for (int k = 1; k <= N; ++k) {
+      const NodeData& d = horizon[k];
+      State xk = solver_.state(k);
+      bool moved = false;
+      for (int j = 0; j < max_obstacles; ++j) {
+        if (d.obstacle_active[j] < 0.5) continue;
+        const double R = (1.0 + aircraft::eps_obstacle) * d.obstacle_radius[j];
+        const Vec3 c = centre(d, j);
+        const Vec3 r = minus(position(xk), c);
+        if (norm(r) >= R) continue;
+        const Vec3 along = unit(block(xk, idx::v));
+        const double a = std::clamp(dot(r, along), -R, R);
+        Vec3 side = minus(r, scaled(along, a));
+        if (norm(side) < R / 5.0) side = tie_break_side(d, j, xk, along);
+        const Vec3 on_axis = plus(c, scaled(along, a));
+        const Vec3 p = plus(on_axis, scaled(unit(side), std::sqrt(R * R - a * a)));
+        for (int i = 0; i < 3; ++i) xk[idx::p + i] = p[i];
+        moved = true;
+      }
+      if (moved) solver_.set_state_guess(k, xk);
+    }
+  }
+
+  static Vec3 tie_break_side(const NodeData& d, int j, const State& xk, const Vec3& along) {
+    Vec3 away{};
+    for (int i = 0; i < max_obstacles; ++i)
+      if (i != j && d.obstacle_active[i] >= 0.5)
+        away = plus(away, minus(centre(d, j), centre(d, i)));
+    Vec3 side = minus(away, scaled(along, dot(away, along)));
+    if (norm(side) > 1e-6) return side;
+    const Vec3 left = block(xk, idx::e2);
+    return minus(left, scaled(along, dot(left, along)));
+  }
+
+  static Vec3 centre(const NodeData& d, int j) {
+    return {d.obstacle_center[3 * j], d.obstacle_center[3 * j + 1], d.obstacle_center[3 * j + 2]};
+  }
+  static Vec3 block(const State& x, int i) { return {x[i], x[i + 1], x[i + 2]}; }
+  static Vec3 position(const State& x) { return block(x, idx::p); }
+  static Vec3 plus(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+  static Vec3 minus(const Vec3& a, const Vec3& b) { return plus(a, scaled(b, -1.0)); }
+  static Vec3 scaled(const Vec3& a, double s) { return {s * a[0], s * a[1], s * a[2]}; }
+  static double dot(const Vec3& a, const Vec3& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  }
+  static double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+  static Vec3 unit(const Vec3& a) {
+    const double n = norm(a);
+    return n > 0.0 ? scaled(a, 1.0 / n) : Vec3{1.0, 0.0, 0.0};
   }
 
   void run_sqp(const State& x, int iterations) {

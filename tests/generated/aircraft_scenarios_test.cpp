@@ -63,7 +63,7 @@ TEST(AircraftScenarios, ObstaclesClearsBallTwo) {
   EXPECT_EQ(s.nonzero_status, 0);
 }
 
-// Known gaps (docs/rti.md): the obstacle run enters ball 1 to about 56 % of its radius and the
+// Known gaps (docs/rti.md): the obstacle run enters ball 1 to about 60 % of its radius and the
 // flip overshoots the physical e3'F limit by about 40 %; disabled until the remedies there land.
 TEST(AircraftScenarios, DISABLED_ObstaclesEntersBallOneByAtMostTenPercent) {
   const auto s = fly("obstacles");

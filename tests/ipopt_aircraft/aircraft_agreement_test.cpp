@@ -134,13 +134,14 @@ Case make_case(const flight::Scenario& scenario, double now, const State& x0, co
   return {x0, data.p, flown_guess(x0, data.p, trim)};
 }
 
-// All three obstacle slots in use, near p0 but 50 m beside the path (so no slack adds to the
-// cost): the unused slots' default centre 1e5 m away gives obstacle rows near 1e10 whose forward
-// differences are rounding, not derivatives.
+// All three obstacle slots near p0, 50 m beside the path, and not yet revealed: the default
+// centre 1e5 m away gives obstacle rows near 1e10, and active rows free slacks that Ipopt starts
+// at 1e-2, adding 1e4 x 1e-2 each to f (W_obs_l1 = 1e4); either way the forward differences
+// (error ~ 2e-16 |value| / 1e-8) are rounding, not derivatives.
 flight::Scenario with_obstacles_near(flight::Scenario s, const std::array<double, 3>& p0) {
   s.obstacles.clear();
   for (int j = 0; j < flight::max_obstacles; ++j)
-    s.obstacles.push_back({{p0[0] + 80.0 + 40.0 * j, p0[1] + 50.0, p0[2] + 5.0 * j}, 20.0, 0.0});
+    s.obstacles.push_back({{p0[0] + 80.0 + 40.0 * j, p0[1] + 50.0, p0[2] + 5.0 * j}, 20.0, 1e9});
   return s;
 }
 

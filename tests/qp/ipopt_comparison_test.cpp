@@ -83,7 +83,9 @@ void compare_with_ipopt(unsigned seed, const RandomQpShape& shape, bool degenera
   // it. Ipopt itself may fail on the weakly active QP (seeds 23, 24), and with a singular Hessian
   // the optimal primal set need not be a point (seed 21: 4e-5 apart at equal objective, both
   // KKT points), so the degenerate cases are judged by the objective and the KKT check only.
-  if (degenerate && dm.nbx > 0) EXPECT_GT(make_weakly_active(*in.qp, ref), 0);
+  if (degenerate && dm.nbx > 0) {
+    EXPECT_GT(make_weakly_active(*in.qp, ref), 0);
+  }
   ASSERT_EQ(in.solver->solve(*in.qp, *in.sol), Status::success);
   const KktViolation v = kkt_violation(*in.qp, *in.sol);
   EXPECT_LE(v.stationarity, 1e-7);
