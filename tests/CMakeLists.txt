@@ -8,9 +8,15 @@ function(ocpgen_add_test name)
   target_compile_definitions(${name} PRIVATE
     OCPGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCPGEN_SHARED_DIR="${OCPGEN_SHARED_DIR}"
     OCPGEN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   ocpgen_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
+
+# Counts global operator new calls, for the no-allocation tests (tests/support/allocation_counter.hpp).
+add_library(ocpgen_allocation_counter STATIC support/allocation_counter.cpp)
+target_include_directories(ocpgen_allocation_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+ocpgen_warnings(ocpgen_allocation_counter)
 
 foreach(unit expr ad emit qp model cli integrators rti generated ipopt ipopt_aircraft sim)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${unit}/CMakeLists.txt)

@@ -1,4 +1,5 @@
 add_executable(bench_rti rti_bench.cpp)
 target_link_libraries(bench_rti PRIVATE ocpgen::runtime benchmark::benchmark)
-target_include_directories(bench_rti PRIVATE ${PROJECT_SOURCE_DIR}/tests/integrators/models)
+target_include_directories(bench_rti PRIVATE ${PROJECT_SOURCE_DIR}/tests/integrators/models
+                                             ${PROJECT_SOURCE_DIR}/tests/support)
 ocpgen_warnings(bench_rti)

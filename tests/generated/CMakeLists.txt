@@ -1,10 +1,6 @@
 # The committed generated aircraft solver (generated/aircraft): kept in sync with its model, and
 # built as firmware is (no exceptions, no RTTI, warnings as errors): no allocation, status and safe
 # control on bad input, straight-and-level flight in closed loop with the simulator's plant.
-add_library(ocpgen_allocation_counter STATIC ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp)
-target_include_directories(ocpgen_allocation_counter PUBLIC ${PROJECT_SOURCE_DIR}/tests/support)
-ocpgen_warnings(ocpgen_allocation_counter)
-
 if(TARGET ocpgen)
   ocpgen_add_test(generated_in_sync_test SOURCES in_sync_test.cpp)
   target_compile_definitions(generated_in_sync_test PRIVATE OCPGEN_EXECUTABLE="$<TARGET_FILE:ocpgen>")

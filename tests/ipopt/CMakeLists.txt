@@ -8,5 +8,6 @@ endforeach()
 # A stand-in for the generator's <name>_reference.cpp, run as a program by the solve_main test.
 add_executable(pendulum_reference pendulum_reference.cpp)
 target_link_libraries(pendulum_reference PRIVATE ocpgen_reference)
+target_include_directories(pendulum_reference PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 ocpgen_warnings(pendulum_reference)
 add_dependencies(ipopt_solve_main_test pendulum_reference)

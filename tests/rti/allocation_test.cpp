@@ -1,44 +1,16 @@
-// No allocation: this executable replaces the global operator new/delete with counting versions
+// No allocation: this executable links the counting global operator new (tests/support)
 // and asserts that preparation, feedback, shift and sqp allocate nothing, for every integrator.
 // It also reports the solver object's size (all of its memory).
 #include <gtest/gtest.h>
 
 #include <array>
-#include <atomic>
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
-#include <new>
 
+#include "allocation_counter.hpp"
 #include "ocpgen/rti.hpp"
 #include "oscillator.hpp"
 #include "pendulum.hpp"
-
-namespace {
-std::atomic<long> allocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  ++allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  ++allocations;
-  const std::size_t al = static_cast<std::size_t>(a);
-  if (void* p = std::aligned_alloc(al, (n + al - 1) / al * al)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -52,7 +24,7 @@ void expect_no_allocation(const char* name) {
   std::array<double, M::nx> x{};
   x[0] = 0.3;
   std::array<double, M::nu> u{};
-  const long before = allocations.load();
+  const long before = ocpgen::testing::allocation_count();
   for (int step = 0; step < 5; ++step) {
     EXPECT_EQ(solver->preparation(), Status::success);
     EXPECT_EQ(solver->feedback(x, u), Status::success);
@@ -62,13 +34,13 @@ void expect_no_allocation(const char* name) {
   bad[0] = NAN;
   EXPECT_EQ(solver->feedback(bad, u), Status::nonfinite_input);  // the failure path as well
   EXPECT_NE(solver->sqp(x), Status::nonfinite_input);
-  EXPECT_EQ(allocations.load() - before, 0) << name;
+  EXPECT_EQ(ocpgen::testing::allocation_count() - before, 0) << name;
 }
 
 TEST(RtiAllocation, NoAllocationWithErk4) {
-  const long before = allocations.load();
+  const long before = ocpgen::testing::allocation_count();
   auto probe = std::make_unique<int>(1);  // the counter is live
-  EXPECT_EQ(allocations.load() - before, 1);
+  EXPECT_EQ(ocpgen::testing::allocation_count() - before, 1);
   expect_no_allocation<test_models::Pendulum<IntegratorKind::explicit_rk4, 4, 2>>("pendulum, RK4");
   expect_no_allocation<test_models::Oscillator<IntegratorKind::explicit_rk4, 4, 2>>(
       "oscillator, RK4");

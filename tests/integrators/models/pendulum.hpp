@@ -47,7 +47,7 @@ struct Pendulum {
     std::array<double, nx * nx> Jx;
     std::array<double, nx * nu> Ju;
     ode_jacobian(x, u, p, f, Jx.data(), Ju.data());
-    forward_from_jacobian<nx, nu>(Jx.data(), Ju.data(), S, dS);
+    ocpgen::testing::forward_from_jacobian<nx, nu>(Jx.data(), Ju.data(), S, dS);
   }
 
   static void stage_residual(const double* x, const double* u, const double* p, double* r,

@@ -10,7 +10,7 @@
 #include <limits>
 #include <ocpgen/model.hpp>
 
-#include "dense_forward.hpp"
+#include "forward_from_jacobian.hpp"
 
 namespace ipopt_test_models {
 
@@ -46,7 +46,7 @@ struct Pendulum {
     std::array<double, nx * nx> Jx{};
     std::array<double, nx * nu> Ju{};
     ode_jacobian(x, u, p, f, Jx.data(), Ju.data());
-    dense_forward<nx, nu>(Jx.data(), Ju.data(), S, dS);
+    ocpgen::testing::forward_from_jacobian<nx, nu>(Jx.data(), Ju.data(), S, dS);
   }
 
   static void stage_residual(const double* x, const double* u, const double* p, double* r, double* Jx,

@@ -1,8 +1,8 @@
 #pragma once
 // The variational right-hand side dS = [fx Sx, fx Su + fu] from dense Jacobians, for the
-// hand-written test models (generated models skip structural zeros instead).
+// hand-written test models of every test folder (generated models skip structural zeros instead).
 
-namespace test_models {
+namespace ocpgen::testing {
 
 template <int nx, int nu>
 void forward_from_jacobian(const double* Jx, const double* Ju, const double* S,
@@ -16,4 +16,4 @@ void forward_from_jacobian(const double* Jx, const double* Ju, const double* S,
   }
 }
 
-}  // namespace test_models
+}  // namespace ocpgen::testing
