@@ -15,7 +15,7 @@ add_library(flight_sim_lib STATIC
   time_series_csv.cpp
   trim.cpp)
 target_include_directories(flight_sim_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(flight_sim_lib PUBLIC Eigen3::Eigen Boost::boost fmt::fmt)
+target_link_libraries(flight_sim_lib PUBLIC ocpgen::runtime Eigen3::Eigen Boost::boost fmt::fmt)
 ocpgen_warnings(flight_sim_lib)
 
 add_executable(flight_sim main.cpp nmpc_controller.cpp)
