@@ -139,7 +139,7 @@ TEST_F(AircraftModel, HasTheSpecsSizesAndDiscretization) {
   EXPECT_DOUBLE_EQ(problem_.discretization.horizon, 10.0);
   EXPECT_EQ(problem_.discretization.integrator, ocp::Integrator::radau_iia);
   EXPECT_EQ(problem_.discretization.stages, 2);
-  EXPECT_EQ(problem_.discretization.steps, 4);
+  EXPECT_EQ(problem_.discretization.steps, 3);
   EXPECT_EQ(problem_.discretization.newton_iterations, 2);
   // 7 envelope rows + 3 obstacles soft, the thrust rate hard
   int soft = 0;

@@ -33,7 +33,7 @@ fs::path fresh_folder(const std::string& name) {
 
 TEST(FlightSimCli, WritesTheTimeSeriesAndTheSummary) {
   const fs::path out = fresh_folder("run");
-  ASSERT_EQ(run("--scenario aileron-failure --duration 1 --substeps 4 --scenarios-dir " +
+  ASSERT_EQ(run("--controller hold-trim --scenario aileron-failure --duration 1 --substeps 4 --scenarios-dir " +
                 scenarios + " --out " + out.string()),
             0);
   const std::string csv = read(out / "aileron-failure" / "time_series.csv");
