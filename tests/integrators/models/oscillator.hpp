@@ -6,13 +6,14 @@
 #include <cmath>
 
 #include "forward_from_jacobian.hpp"
+#include "without_constraints.hpp"
 #include "ocpgen/model.hpp"
 
 namespace test_models {
 
 template <ocpgen::IntegratorKind kind = ocpgen::IntegratorKind::explicit_rk4, int stages = 4,
           int steps = 2, int newton = 1, int horizon = 10>
-struct Oscillator {
+struct Oscillator : ocpgen::testing::WithoutConstraints {
   static constexpr int nx = 2, nu = 1, np = 2, N = horizon;
   static constexpr int ny = 3, nyN = 2, nh = 0, nhN = 0, nbx = 0, nbu = 0, nsh = 0, nshN = 0;
   static constexpr double dt = 0.2;
@@ -85,15 +86,6 @@ struct Oscillator {
     w[0] = 5.0;
     w[1] = 1.0;
   }
-  static void stage_constraint(const double*, const double*, const double*, double*, double*,
-                               double*) noexcept {}
-  static void stage_constraint_bounds(const double*, double*, double*) noexcept {}
-  static void terminal_constraint(const double*, const double*, double*, double*) noexcept {}
-  static void terminal_constraint_bounds(const double*, double*, double*) noexcept {}
-  static void state_bounds(const double*, double*, double*) noexcept {}
-  static void control_bounds(const double*, double*, double*) noexcept {}
-  static void stage_slack_weights(const double*, double*, double*, double*, double*) noexcept {}
-  static void terminal_slack_weights(const double*, double*, double*, double*, double*) noexcept {}
 };
 
 }  // namespace test_models

@@ -5,12 +5,13 @@
 #include <array>
 
 #include "forward_from_jacobian.hpp"
+#include "without_constraints.hpp"
 #include "ocpgen/model.hpp"
 
 namespace test_models {
 
 template <ocpgen::IntegratorKind kind, int stages, int steps = 1, int newton = 1>
-struct StiffLinear {
+struct StiffLinear : ocpgen::testing::WithoutConstraints {
   static constexpr int nx = 2, nu = 1, np = 1, N = 5;
   static constexpr int ny = 3, nyN = 2, nh = 0, nhN = 0, nbx = 0, nbu = 0, nsh = 0, nshN = 0;
   static constexpr double dt = 0.5;
@@ -67,15 +68,6 @@ struct StiffLinear {
     Jx[3] = 1.0;
   }
   static void terminal_weights(const double*, double* w) noexcept { w[0] = w[1] = 1.0; }
-  static void stage_constraint(const double*, const double*, const double*, double*, double*,
-                               double*) noexcept {}
-  static void stage_constraint_bounds(const double*, double*, double*) noexcept {}
-  static void terminal_constraint(const double*, const double*, double*, double*) noexcept {}
-  static void terminal_constraint_bounds(const double*, double*, double*) noexcept {}
-  static void state_bounds(const double*, double*, double*) noexcept {}
-  static void control_bounds(const double*, double*, double*) noexcept {}
-  static void stage_slack_weights(const double*, double*, double*, double*, double*) noexcept {}
-  static void terminal_slack_weights(const double*, double*, double*, double*, double*) noexcept {}
 };
 
 }  // namespace test_models

@@ -8,11 +8,12 @@
 #include <ocpgen/model.hpp>
 
 #include "forward_from_jacobian.hpp"
+#include "without_constraints.hpp"
 
 namespace ipopt_test_models {
 
 template <ocpgen::IntegratorKind kind>
-struct DoubleIntegrator {
+struct DoubleIntegrator : ocpgen::testing::WithoutConstraints {
   static constexpr int nx = 2, nu = 1, np = 3, N = 20;
   static constexpr int ny = 3, nyN = 2, nh = 0, nhN = 0, nbx = 0, nbu = 0, nsh = 0, nshN = 0;
   static constexpr double dt = 0.1;
@@ -57,15 +58,6 @@ struct DoubleIntegrator {
   }
   static void terminal_weights(const double* p, double* w) noexcept { w[0] = p[0], w[1] = p[1]; }
 
-  static void stage_constraint(const double*, const double*, const double*, double*, double*,
-                               double*) noexcept {}
-  static void stage_constraint_bounds(const double*, double*, double*) noexcept {}
-  static void terminal_constraint(const double*, const double*, double*, double*) noexcept {}
-  static void terminal_constraint_bounds(const double*, double*, double*) noexcept {}
-  static void state_bounds(const double*, double*, double*) noexcept {}
-  static void control_bounds(const double*, double*, double*) noexcept {}
-  static void stage_slack_weights(const double*, double*, double*, double*, double*) noexcept {}
-  static void terminal_slack_weights(const double*, double*, double*, double*, double*) noexcept {}
 };
 
 }  // namespace ipopt_test_models
