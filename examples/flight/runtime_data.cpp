@@ -54,6 +54,14 @@ NodeData RuntimeData::node(double now, double node_time) const {
   d.Q_N = d.Q;
   d.R = nominal_R();
   d.Qbeta = scenario_.qbeta;
+  // A slack weight the file gives goes to every row of its family; absent, the model's stays.
+  const auto every_row = [](const std::optional<double>& weight, auto& field) {
+    if (weight) field.emplace().fill(*weight);
+  };
+  every_row(scenario_.envelope_slack.l1, d.W_env_l1);
+  every_row(scenario_.envelope_slack.l2, d.W_env_l2);
+  every_row(scenario_.obstacle_slack.l1, d.W_obs_l1);
+  every_row(scenario_.obstacle_slack.l2, d.W_obs_l2);
   d.du_max = rate_bound(failure_known(now) ? scenario_.failure : std::nullopt, node_time);
   for (std::size_t j = 0; j < scenario_.obstacles.size(); ++j) {
     const Obstacle& o = scenario_.obstacles[j];

@@ -56,6 +56,13 @@ struct Check {
 
 inline constexpr int max_obstacles = 3;  // NO of models/aircraft.ocp
 
+// The L1 and L2 weights of a family of soft rows (every row of the family gets the same);
+// an absent one keeps the model file's value.
+struct SlackWeights {
+  std::optional<double> l1;
+  std::optional<double> l2;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -68,6 +75,8 @@ struct Scenario {
   std::optional<PositionWeightsOff> position_weights_off;
   Vec3 wind{0, 0, 0};
   std::optional<double> qbeta;  // absent: the model file's value
+  SlackWeights envelope_slack;   // the 7 envelope rows
+  SlackWeights obstacle_slack;   // the NO obstacle rows
   std::vector<Check> checks;
 };
 

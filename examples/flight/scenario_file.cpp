@@ -166,6 +166,11 @@ class Parser {
       } else if (key == "qbeta") {
         once(l), arity(l, 1, 1);
         s.qbeta = number_nonnegative(l, 1);
+      } else if (key == "envelope-slack-weights" || key == "obstacle-slack-weights") {
+        once(l), arity(l, 1, 2);
+        SlackWeights& w = key[0] == 'e' ? s.envelope_slack : s.obstacle_slack;
+        w.l1 = number_nonnegative(l, 1);
+        if (l.words.size() == 3) w.l2 = number_nonnegative(l, 2);
       } else if (key == "check") {
         arity(l, 1, 3);
         const auto c = check_kinds().find(l.words[1]);

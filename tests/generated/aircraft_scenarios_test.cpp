@@ -2,7 +2,7 @@
 // generated aircraft solver behind the simulator's adapter (examples/flight/rti_controller.hpp)
 // and its default remedies: the attitude reference as the first iterate, three SQP iterations
 // before the first real-time iteration and ten when an obstacle appears (docs/rti.md, "Closed
-// loop on the four scenarios").
+// loop on the four scenarios"); each scenario file's own weights (envelope slack) apply.
 #include <gtest/gtest.h>
 
 #include <aircraft_solver.hpp>
@@ -63,17 +63,25 @@ TEST(AircraftScenarios, ObstaclesClearsBallTwo) {
   EXPECT_EQ(s.nonzero_status, 0);
 }
 
-// Known gaps (docs/rti.md): the obstacle run enters ball 1 to about 60 % of its radius and the
-// flip overshoots the physical e3'F limit by about 40 %; disabled until the remedies there land.
+// Through inverted flight at above 15 m/s and back, upright and on the final straight, the
+// envelope within the physical limits + 2 % and every status zero: the scenario file's checks,
+// with its envelope slack weight (1e4: at the model's 100 the 5.6 g pull-up is paid in slack).
+TEST(AircraftScenarios, FlipCompletesWithinTheEnvelope) {
+  const auto s = fly("flip");
+  EXPECT_FALSE(s.diverged);
+  for (const auto& c : s.checks) EXPECT_TRUE(c.passed) << c.check << ": " << c.value;
+  ASSERT_NE(find_check(s, "envelope-within"), nullptr);
+  EXPECT_LE(find_check(s, "envelope-within")->value, 1.02);
+  EXPECT_EQ(s.nonzero_status, 0);
+}
+
+// Known gap (docs/scenarios.md, "Ball 1 is out of reach"): the plant itself cannot get further
+// than about 0.66 of the radius from ball 1 after its reveal (tests/sim/obstacle_reach_test.cpp);
+// the controller reaches about 0.6. Disabled until the spec's timing or threshold is revisited.
 TEST(AircraftScenarios, DISABLED_ObstaclesEntersBallOneByAtMostTenPercent) {
   const auto s = fly("obstacles");
   ASSERT_EQ(s.obstacle_min_ratio.size(), 2u);
   EXPECT_GE(s.obstacle_min_ratio[0], 0.9);
-}
-
-TEST(AircraftScenarios, DISABLED_FlipCompletesWithinTheEnvelope) {
-  const auto s = fly("flip");
-  for (const auto& c : s.checks) EXPECT_TRUE(c.passed) << c.check << ": " << c.value;
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 if(TARGET flight_sim_lib)
   ocpgen_add_test(sim_tests
     SOURCES trim_test.cpp plant_test.cpp reference_test.cpp schedules_test.cpp
-            scenario_file_test.cpp summary_test.cpp closed_loop_test.cpp
+            scenario_file_test.cpp summary_test.cpp closed_loop_test.cpp obstacle_reach_test.cpp
     LIBS flight_sim_lib)
   ocpgen_add_test(flight_sim_cli_test SOURCES flight_sim_cli_test.cpp)
   add_dependencies(flight_sim_cli_test flight_sim)  # the test runs the program

@@ -37,6 +37,7 @@ TEST(ScenarioFile, ReadsEveryKeyword) {
                         "line 200\narc right 100 90\narc down 80\n"
                         "failure rudder 4\nlevel-flight 4 -10\nobstacle 1 2 3 4 5\n"
                         "position-weights-off 1 100 2\nwind 1 2 3\nqbeta 0.5\n"
+                        "envelope-slack-weights 1e4 5\nobstacle-slack-weights 300\n"
                         "check obstacle-ratio 1 0.9\ncheck rate-within-bound\n");
   const Scenario s = parse_scenario(in, "all.scn");
   ASSERT_EQ(s.path.segments().size(), 3u);
@@ -48,6 +49,10 @@ TEST(ScenarioFile, ReadsEveryKeyword) {
   EXPECT_EQ(s.position_weights_off->restore_duration, 2.0);
   EXPECT_EQ(s.wind[2], 3.0);
   EXPECT_EQ(*s.qbeta, 0.5);
+  EXPECT_EQ(s.envelope_slack.l1, 1e4);
+  EXPECT_EQ(s.envelope_slack.l2, 5.0);
+  EXPECT_EQ(s.obstacle_slack.l1, 300.0);
+  EXPECT_FALSE(s.obstacle_slack.l2);  // not given: the model file's value stays
   ASSERT_EQ(s.checks.size(), 2u);
   EXPECT_EQ(s.checks[0].kind, Check::Kind::obstacle_ratio);
   EXPECT_EQ(s.checks[0].text, "obstacle-ratio 1 0.9");
@@ -69,6 +74,10 @@ TEST(ScenarioFile, ErrorsNameFileAndLine) {
   EXPECT_EQ(error_of(header + "line\nfailure flap 3\n"),
             "bad.scn:5: error: failed surface must be aileron, elevator or rudder, got 'flap'");
   EXPECT_EQ(error_of(header + "duration 5\n"), "bad.scn:4: error: 'duration' given twice");
+  EXPECT_EQ(error_of(header + "line\nenvelope-slack-weights 1 2 3\n"),
+            "bad.scn:5: error: 'envelope-slack-weights' takes 1 to 2 argument(s), got 3");
+  EXPECT_EQ(error_of(header + "line\nobstacle-slack-weights -1\n"),
+            "bad.scn:5: error: 'obstacle-slack-weights' needs a non-negative value, got -1");
   EXPECT_EQ(error_of(header + "line\ncheck obstacle-ratio 1 1\n"),
             "bad.scn:5: error: check obstacle-ratio: no obstacle number 1 (declare obstacles "
             "before their checks)");

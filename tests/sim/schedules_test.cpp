@@ -85,13 +85,15 @@ TEST(RuntimeData, NodesFollowTheReferenceAtTheirOwnTimes) {
     EXPECT_EQ(h[k].x_ref, path_reference(s.path.at(3.0 + k * sampling))) << "node " << k;
   EXPECT_EQ(h[0].R, nominal_R());
   EXPECT_FALSE(h[0].Qbeta);  // not set by the file: the model file's value stays
+  EXPECT_FALSE(h[0].W_env_l1 || h[0].W_env_l2 || h[0].W_obs_l1 || h[0].W_obs_l2);
   EXPECT_EQ(h[0].obstacle_active, (std::array<double, max_obstacles>{0, 0, 0}));
 }
 
 TEST(RuntimeData, ObstaclesAppearAtTheirRevealTogetherWithTheWeightDrop) {
   const Scenario s = parse(
       "name o\nduration 20\nairspeed 50\nline\nobstacle 3.5 300 0 0 25\n"
-      "obstacle 3.5 420 -20 10 25\nposition-weights-off 3.5 445 3\nqbeta 2\n");
+      "obstacle 3.5 420 -20 10 25\nposition-weights-off 3.5 445 3\nqbeta 2\n"
+      "envelope-slack-weights 1e4\nobstacle-slack-weights 7 8\n");
   const RuntimeData data(s);
   const NodeData early = data.node(3.0, 4.0);
   EXPECT_EQ(early.obstacle_active[0], 0.0);
@@ -107,6 +109,13 @@ TEST(RuntimeData, ObstaclesAppearAtTheirRevealTogetherWithTheWeightDrop) {
   EXPECT_EQ(revealed.Q[idx::v], 1.0);  // only the position weights drop
   ASSERT_TRUE(revealed.Qbeta);
   EXPECT_EQ(*revealed.Qbeta, 2.0);
+  // The file's slack weights go to every row of their family at every node.
+  ASSERT_TRUE(early.W_env_l1);
+  EXPECT_EQ(*early.W_env_l1, (std::array<double, 7>{1e4, 1e4, 1e4, 1e4, 1e4, 1e4, 1e4}));
+  EXPECT_FALSE(early.W_env_l2);
+  ASSERT_TRUE(revealed.W_obs_l1 && revealed.W_obs_l2);
+  EXPECT_EQ(*revealed.W_obs_l1, (std::array<double, max_obstacles>{7, 7, 7}));
+  EXPECT_EQ(*revealed.W_obs_l2, (std::array<double, max_obstacles>{8, 8, 8}));
 }
 
 }  // namespace
