@@ -1,6 +1,6 @@
-ocpgen_add_test(integrator_sensitivity_test SOURCES sensitivity_test.cpp LIBS ocpgen::runtime)
+ocpgen_add_test(integrator_sensitivity_test SOURCES sensitivity_test.cpp sparsity_test.cpp LIBS ocpgen::runtime)
 target_include_directories(integrator_sensitivity_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/models)
 ocpgen_add_test(integrator_order_test SOURCES order_test.cpp LIBS ocpgen::runtime)
 target_include_directories(integrator_order_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/models)
-ocpgen_add_test(integrator_stiffness_test SOURCES stiffness_test.cpp tableau_test.cpp LIBS ocpgen::runtime)
+ocpgen_add_test(integrator_stiffness_test SOURCES stiffness_test.cpp tableau_test.cpp fixed_lu_test.cpp LIBS ocpgen::runtime)
 target_include_directories(integrator_stiffness_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/models)

@@ -65,12 +65,18 @@ TEST(RtiFailure, NonFiniteDynamicsAreANumericalFailureWithTheSafeControl) {
   std::array<double, 2> x{0.4, 0.0};
   auto solver = running_solver(x);
   const double safe = solver->control(0)[0];
-  solver->parameters(2)[2] = 1e308;  // finite data, overflowing dynamics
+  // Finite data whose dynamics overflow: f1 = a sin(theta) + u - d omega > DBL_MAX at node 2.
+  // (a = 1e308 alone is not enough: the Radau IIA stages then converge to theta ~ 0, where f is
+  // finite, since the method is L-stable; only rounding made that fail before.)
+  const std::array<double, 1> u2 = solver->control(2);
+  solver->parameters(2)[2] = 1.7e308;
+  solver->set_control_guess(2, {1.7e308});
   std::array<double, 1> u{};
   EXPECT_EQ(solver->preparation(), Status::numerical_failure);
   EXPECT_EQ(solver->feedback(x, u), Status::numerical_failure);
   EXPECT_EQ(u[0], safe);
   solver->parameters(2)[2] = M::default_parameters[2];
+  solver->set_control_guess(2, u2);
   EXPECT_EQ(solver->preparation(), Status::success);
   EXPECT_EQ(solver->feedback(x, u), Status::success);
 }

@@ -1,13 +1,49 @@
 #pragma once
 // RtiSolver: the QP at the current iterate (x_k, u_k). Dynamics from the integrator's
 // sensitivities, b_k = phi(x_k, u_k) - x_{k+1}; Gauss-Newton cost blocks from the residual
-// Jacobians, [Q S'; S R] = J' W J and [q; r] = J' W r (Bock 1983; Diehl et al. 2005, sec. 3.2);
+// Jacobians, [Q S'; S R] = J' W J and [q; r] = J' W r (Bock 1983; Diehl et al. 2005, sec. 3.2),
+// formed from the nonzeros of J;
 // path constraints h + C dx + D du within [lh, uh]; boxes shifted by the iterate.
 #include <cmath>
+
+#include <array>
 
 #include "ocpgen/rti.hpp"
 
 namespace ocpgen {
+
+namespace rti_detail {
+
+// H = J' diag(w) J and g = J' diag(w) r of 1/2 sum_i w_i r_i^2, formed row by row from the
+// nonzeros of each row of J (ny x nw): tracking residuals (x - x_ref, u - u_ref) have one nonzero
+// per row, so this is a few hundred products where the dense J' W J is ny nw^2. H is written in
+// full, exactly symmetric.
+template <int ny, int nw>
+void gauss_newton(const qp::Vec<ny>& r, const qp::Vec<ny>& w, const qp::Mat<ny, nw>& J,
+                  qp::Mat<nw, nw>& H, qp::Vec<nw>& g) noexcept {
+  H.setZero();
+  g.setZero();
+  std::array<int, nw> nonzero{};
+  for (int i = 0; i < ny; ++i) {
+    int count = 0;
+    for (int j = 0; j < nw; ++j) {
+      if (J(i, j) != 0.0) nonzero[count++] = j;  // NaN is kept
+    }
+    for (int a = 0; a < count; ++a) {
+      const int ja = nonzero[a];
+      const double wJa = w(i) * J(i, ja);
+      g(ja) += wJa * r(i);
+      H(ja, ja) += wJa * J(i, ja);
+      for (int b = a + 1; b < count; ++b) {
+        const double t = wJa * J(i, nonzero[b]);
+        H(ja, nonzero[b]) += t;
+        H(nonzero[b], ja) += t;
+      }
+    }
+  }
+}
+
+}  // namespace rti_detail
 
 template <OcpModel M>
 Status RtiSolver<M>::linearise() noexcept {
@@ -27,18 +63,19 @@ bool RtiSolver<M>::linearise_stage(int k) noexcept {
   const double* x = x_[k].data();
   const double* u = u_[k].data();
   const double* p = p_[k].data();
+  constexpr int nw = nx + nu;
   qp::Vec<ny> r, w;
-  qp::Mat<ny, nx> Jx;
-  qp::Mat<ny, nu> Ju;
-  M::stage_residual(x, u, p, r.data(), Jx.data(), Ju.data());
+  qp::Mat<ny, nw> J;  // [Jx Ju]
+  M::stage_residual(x, u, p, r.data(), J.data(), J.data() + ny * nx);
   M::stage_weights(p, w.data());
-  const qp::Mat<ny, nx> WJx = w.asDiagonal() * Jx;
-  const qp::Mat<ny, nu> WJu = w.asDiagonal() * Ju;
-  qp_.Q[k].noalias() = Jx.transpose() * WJx;
-  qp_.S[k].noalias() = Ju.transpose() * WJx;
-  qp_.R[k].noalias() = Ju.transpose() * WJu;
-  qp_.q[k].noalias() = WJx.transpose() * r;
-  qp_.r[k].noalias() = WJu.transpose() * r;
+  qp::Mat<nw, nw> H;
+  qp::Vec<nw> g;
+  rti_detail::gauss_newton(r, w, J, H, g);
+  qp_.Q[k] = H.template topLeftCorner<nx, nx>();
+  qp_.S[k] = H.template bottomLeftCorner<nu, nx>();
+  qp_.R[k] = H.template bottomRightCorner<nu, nu>();
+  qp_.q[k] = g.template head<nx>();
+  qp_.r[k] = g.template tail<nu>();
   qp_.Q[k].diagonal().array() += options_.hessian_regularisation;
   qp_.R[k].diagonal().array() += options_.hessian_regularisation;
 
@@ -64,8 +101,7 @@ bool RtiSolver<M>::linearise_stage(int k) noexcept {
     qp_.lbu[k](i) = lb(i) - u[M::idxbu[i]];
     qp_.ubu[k](i) = ub(i) - u[M::idxbu[i]];
   }
-  return all_finite(r.data(), ny) && all_finite(Jx.data(), ny * nx) &&
-         all_finite(Ju.data(), ny * nu) && all_finite(w.data(), ny) &&
+  return all_finite(r.data(), ny) && all_finite(J.data(), ny * nw) && all_finite(w.data(), ny) &&
          all_finite(h_[k].data(), nh) && all_finite(qp_.C[k].data(), nh * nx) &&
          all_finite(qp_.D[k].data(), nh * nu);
 }
@@ -79,9 +115,7 @@ bool RtiSolver<M>::linearise_terminal() noexcept {
   qp::Mat<nyN, nx> Jx;
   M::terminal_residual(x, p, r.data(), Jx.data());
   M::terminal_weights(p, w.data());
-  const qp::Mat<nyN, nx> WJx = w.asDiagonal() * Jx;
-  qp_.Q[N].noalias() = Jx.transpose() * WJx;
-  qp_.q[N].noalias() = WJx.transpose() * r;
+  rti_detail::gauss_newton(r, w, Jx, qp_.Q[N], qp_.q[N]);
   qp_.Q[N].diagonal().array() += options_.hessian_regularisation;
 
   qp::Vec<nhN> lh, uh;

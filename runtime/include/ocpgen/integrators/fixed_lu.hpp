@@ -1,0 +1,135 @@
+#pragma once
+// LU with partial pivoting of a fixed-size n x n matrix, PA = LU, that skips exact zeros.
+// Right-looking outer-product elimination (Golub & Van Loan, Matrix Computations, 4th ed.,
+// Alg. 3.4.1) in LINPACK's layout (dgefa/dgesl): step k swaps rows k and p only right of column
+// k - 1, so each column of L stays where step k wrote it and the solve applies swap k just
+// before eliminating with column k. Zeros are skipped where they show up during elimination: a
+// zero in row k of U updates nothing, each rank-1 update runs only over the rows between the
+// first and last nonzero of its column of L, and the nonzeros of L (by column) and U (by row)
+// are listed as they are made, for the solves and for clearing the matrix. The pivots are those
+// of dense partial pivoting (the largest magnitude in the column, the first one on ties), so
+// results agree with a dense LU up to rounding. Right-hand sides are row-major (n x m), so one
+// row operation is one loop over m contiguous entries. A zero pivot is not an error here: the
+// solves then divide by zero and the caller's finiteness check reports it.
+#include <array>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace ocpgen {
+
+template <int n>
+class FixedLu {
+ public:
+  // The matrix to factorise, column-major: a[r + c * n]. clear() sets it to zero (touching only
+  // the nonzeros the last factorisation made); after factorise() it holds L and U.
+  std::array<double, n * n>& matrix() noexcept { return lu_; }
+
+  void clear() noexcept {
+    for (int k = 0; k < n; ++k) {
+      for (int e = l_start_[k]; e < l_start_[k + 1]; ++e) at(l_row_[e], k) = 0.0;
+      for (int e = u_start_[k]; e < u_start_[k + 1]; ++e) at(k, u_column_[e]) = 0.0;
+      at(k, k) = 0.0;
+    }
+  }
+
+  void factorise() noexcept {
+    int l_count = 0, u_count = 0;
+    for (int k = 0; k < n; ++k) {
+      int p = k;
+      double biggest = std::abs(at(k, k));
+      for (int i = k + 1; i < n; ++i) {
+        if (std::abs(at(i, k)) > biggest) {
+          biggest = std::abs(at(i, k));
+          p = i;
+        }
+      }
+      pivot_[k] = p;
+      if (p != k) {
+        for (int j = k; j < n; ++j) std::swap(at(k, j), at(p, j));
+      }
+      // Column k of L, and [first, end): its rows from the first to the last nonzero.
+      l_start_[k] = l_count;
+      int first = n, end = k + 1;
+      const double pivot = at(k, k);
+      inverse_[k] = 1.0 / pivot;
+      // Multiplying by 1 / pivot is one rounding away from dividing, and much cheaper, unless
+      // 1 / pivot is subnormal (pivots above ~4e307) or not finite (a zero pivot).
+      multiply_[k] = std::abs(inverse_[k]) >= std::numeric_limits<double>::min() &&
+                     std::abs(inverse_[k]) <= std::numeric_limits<double>::max();
+      if (biggest != 0.0) {
+        for (int i = k + 1; i < n; ++i) {
+          at(i, k) = multiply_[k] ? at(i, k) * inverse_[k] : at(i, k) / pivot;
+          if (at(i, k) != 0.0) {
+            l_row_[l_count++] = i;
+            first = first == n ? i : first;
+            end = i + 1;
+          }
+        }
+      }
+      // Row k of U, and the rank-1 update of the trailing columns it reaches.
+      u_start_[k] = u_count;
+      const double* lk = &lu_[k * n];
+      for (int j = k + 1; j < n; ++j) {
+        const double ukj = at(k, j);
+        if (ukj == 0.0) continue;
+        u_column_[u_count++] = j;
+        axpy_range(-ukj, lk, &lu_[j * n], first, end);
+      }
+    }
+    l_start_[n] = l_count;
+    u_start_[n] = u_count;
+  }
+
+  // Solves A X = B in place; b is row-major n x m: b[i * m + j].
+  template <int m>
+  void solve_in_place(std::array<double, n * m>& b) const noexcept {
+    for (int k = 0; k < n; ++k) {  // L y = P b: swap k, then eliminate with column k of L
+      if (pivot_[k] != k) {
+        for (int j = 0; j < m; ++j) std::swap(b[k * m + j], b[pivot_[k] * m + j]);
+      }
+      for (int e = l_start_[k]; e < l_start_[k + 1]; ++e) {
+        const int i = l_row_[e];
+        axpy<m>(-at(i, k), &b[k * m], &b[i * m]);
+      }
+    }
+    for (int k = n - 1; k >= 0; --k) {  // U x = y, by rows
+      for (int e = u_start_[k]; e < u_start_[k + 1]; ++e) {
+        const int j = u_column_[e];
+        axpy<m>(-at(k, j), &b[j * m], &b[k * m]);
+      }
+      if (multiply_[k]) {
+        for (int j = 0; j < m; ++j) b[k * m + j] *= inverse_[k];
+      } else {
+        const double ukk = at(k, k);
+        for (int j = 0; j < m; ++j) b[k * m + j] /= ukk;
+      }
+    }
+  }
+
+ private:
+  double& at(int r, int c) noexcept { return lu_[r + c * n]; }
+  double at(int r, int c) const noexcept { return lu_[r + c * n]; }
+
+  // Distinct columns or rows of one array never overlap: __restrict lets the loops vectorise
+  // without run-time overlap checks.
+  template <int m>
+  static void axpy(double alpha, const double* __restrict x, double* __restrict y) noexcept {
+    for (int j = 0; j < m; ++j) y[j] += alpha * x[j];
+  }
+  static void axpy_range(double alpha, const double* __restrict x, double* __restrict y, int first,
+                         int end) noexcept {
+    for (int i = first; i < end; ++i) y[i] += alpha * x[i];
+  }
+
+  std::array<double, n * n> lu_{};
+  std::array<int, n> pivot_{};
+  std::array<double, n> inverse_{};  // 1 / u_kk
+  std::array<bool, n> multiply_{};   // whether to scale by inverse_[k] (else divide by u_kk)
+  // Nonzeros of column k of L: rows l_row_[l_start_[k] .. l_start_[k + 1]); of row k of U right
+  // of the diagonal: columns u_column_[u_start_[k] .. u_start_[k + 1]).
+  std::array<int, n + 1> l_start_{}, u_start_{};
+  std::array<int, n * (n - 1) / 2> l_row_{}, u_column_{};
+};
+
+}  // namespace ocpgen
