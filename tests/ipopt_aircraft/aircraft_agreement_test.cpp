@@ -12,7 +12,9 @@
 #include <string>
 
 #include "agreement.hpp"
+#include "closed_loop.hpp"
 #include "ocpgen_reference/converged_integration.hpp"
+#include "rti_controller.hpp"
 #include "runtime_data.hpp"
 #include "scenario_file.hpp"
 #include "trim.hpp"
@@ -235,17 +237,30 @@ TEST_F(AircraftAgainstIpopt, StraightFlightFromAPerturbedTrim) {
               warm.iterations, warm.cpu_time);
 }
 
-// 1 s into the U-turn's arc (radius 75 m at 50 m/s: 3.5 g, beyond the envelope), on the banked
-// reference, which is also the guess (flying the untrimmed bank for 10 s would end in a dive).
-// Disabled until it passes (docs/reference.md, "Open"): on this point the full SQP stopped with a
-// QP numerical failure and Ipopt reached only its acceptable level.
+// 7 s into the U-turn flown in closed loop by the generated RTI controller (examples/flight), 1 s
+// into the arc (radius 75 m at 50 m/s: 3.5 g, beyond the envelope): the measured state, the
+// runtime data of that instant and the controller's shifted plan as the guess. (From the arc's
+// banked reference as the guess, a state no trajectory passes through at that speed, the full SQP
+// stops with a QP numerical failure after 4 iterations at KKT 2.5e4: measured.)
+// Disabled until it passes (docs/reference.md, "Open"): Ipopt converges here (20 iterations,
+// f = 439.16), the full SQP does not: 200 iterations end at KKT 0.16 (primal 5e-2, objective
+// 9e-5 off, envelope row 4 inside its limit at node 4 where Ipopt has it on it); its 1e-10 QPs
+// stop with numerical_failure and are solved again at 1e-8.
 TEST_F(AircraftAgainstIpopt, DISABLED_UTurnWithEnvelopeRowsBeyondTheirLimits) {
-  const RuntimeData data = runtime_data_at(load("uturn"), 7.0);
-  State x0 = data.horizon[0].x_ref;
-  for (int i = idx::u1; i < Model::nx; ++i) x0[i] = trim().state[i];
-  // Ipopt's L-BFGS: with the finite-difference Hessian Ipopt stops at Invalid_Number_Detected.
-  const ref::Options lbfgs;
-  const Outcome out = expect_sqp_reaches_ipopt({x0, data.p, reference_guess(x0, data, trim())}, "uturn", lbfgs);
+  const flight::Scenario uturn = load("uturn");
+  const double now = 7.0;
+  auto solver = std::make_unique<::aircraft::Solver>();
+  flight::RtiController<::aircraft::Solver> rti(*solver, "nmpc");
+  flight::SimulationOptions options;
+  options.duration = now;
+  const flight::RunRecord run = flight::simulate(uturn, rti, options);
+  ASSERT_FALSE(run.diverged);
+  const State x0 = run.samples.back().x;
+  const RuntimeData data = runtime_data_at(uturn, now);
+  ref::Guess<Model> guess = ref::constant_guess<Model>(x0);
+  for (int k = 0; k <= Model::N; ++k) guess.x[k] = solver->state(k);
+  for (int k = 0; k < Model::N; ++k) guess.u[k] = solver->control(k);
+  const Outcome out = expect_sqp_reaches_ipopt({x0, data.p, guess}, "uturn");
   EXPECT_GT(rows_beyond(out.rows, first_envelope_row, envelope_rows), 0) << "no envelope slack is positive";
 }
 
@@ -256,19 +271,57 @@ State trim_at_200m(const flight::Trim& trim) {
   return x;
 }
 
-// Disabled until it passes (docs/reference.md, "Open"): with the obstacle L1 weight 1e4 the full
-// SQP stalls at a KKT residual of 3e-4 away from Ipopt's optimum (it agreed at weight 100).
-TEST_F(AircraftAgainstIpopt, DISABLED_ObstacleOnThePath) {
-  const Outcome out =
-      expect_sqp_reaches_ipopt(make_case(load("obstacles"), 4.0, trim_at_200m(trim()), trim()), "obstacle");
-  int binding = rows_beyond(out.rows, first_obstacle_row, 3);
-  for (int j = 0; j < 3; ++j) binding += agreement::count(out.rows, true, first_obstacle_row + j, Standing::at_lower);
-  EXPECT_GT(binding, 0) << "no obstacle row is active";
+// The flown guess with each node's position inside an active inflated ball moved sideways (+y,
+// away from the second ball) to the ball's surface, as the RTI controller's obstacle event does
+// (rti_controller.hpp). From the straight guess the Gauss-Newton SQP, whose Hessian lacks the
+// ball rows' curvature (multipliers up to W_obs_l1 = 1e4), converges towards the stationary point
+// of flying straight at the ball (measured: f = 10257.8, KKT 5e-6, then leaving it with steps of
+// 1e-3), while Ipopt's Hessian has that curvature and turns off it (f = 10199.4).
+ref::Guess<Model> cleared_guess(ref::Guess<Model> g, const RuntimeData& data) {
+  for (int k = 1; k <= Model::N; ++k) {
+    const flight::NodeData& d = data.horizon[k];
+    for (int j = 0; j < flight::max_obstacles; ++j) {
+      if (d.obstacle_active[j] < 0.5) continue;
+      const double R = (1.0 + flight::aircraft::eps_obstacle) * d.obstacle_radius[j];
+      const double* c = &d.obstacle_center[3 * j];
+      const double ax = g.x[k][idx::p] - c[0], az = g.x[k][idx::p + 2] - c[2];
+      const double ay = g.x[k][idx::p + 1] - c[1];
+      const double across = R * R - ax * ax - az * az;
+      if (across > 0.0 && ay * ay < across) g.x[k][idx::p + 1] = c[1] + std::sqrt(across);
+    }
+  }
+  return g;
 }
 
-// Disabled until it passes (docs/reference.md, "Open"): the solutions agree (primal 2e-7,
-// objective 1e-12), but the SQP's KKT residual stalls at 3e-8, above its 1e-8 tolerance.
-TEST_F(AircraftAgainstIpopt, DISABLED_AileronFailureInASteepTurn) {
+// Even from that guess the NLP has several local minima (which side of which ball): measured,
+// both solvers converge, Ipopt to f = 10014.2 and the SQP (40 iterations) to f = 10199.4. So the
+// criteria are checked where each solver starts from the other's solution.
+// Disabled until it passes (docs/reference.md, "Open"): Ipopt started at the SQP's solution stays
+// there (objective 3e-12, same active set) but 1.4e-5 off in the primal; the SQP started at
+// Ipopt's optimum leaves it (KKT 1.3e-3 after 200 iterations): the Gauss-Newton iteration
+// lacks the ball rows' curvature (multipliers near W_obs_l1 = 1e4), and there its contraction
+// factor exceeds one.
+TEST_F(AircraftAgainstIpopt, DISABLED_ObstacleOnThePath) {
+  const flight::Scenario scenario = load("obstacles");
+  const State x0 = trim_at_200m(trim());
+  const RuntimeData data = runtime_data_at(scenario, 4.0);
+  const ref::Guess<Model> guess = cleared_guess(flown_guess(x0, data.p, trim()), data);
+  ocpgen::Status status{};
+  const auto sqp = agreement::sqp_from<Model>(x0, data.p, guess, status);
+  ASSERT_EQ(status, ocpgen::Status::success) << "KKT residual " << sqp->stats().kkt_residual;
+  const ref::Solution<Model> ipopt = ref::solve<Model>(x0, data.p, guess, agreement::ipopt_options());
+  ASSERT_TRUE(ipopt.converged) << ipopt.status_name;
+  const auto sqp_point = agreement::trajectory_of(*sqp);
+  const Outcome at_sqp = expect_sqp_reaches_ipopt({x0, data.p, {sqp_point.x, sqp_point.u}}, "obstacle, at the SQP's solution");
+  const Outcome at_ipopt = expect_sqp_reaches_ipopt({x0, data.p, {ipopt.x, ipopt.u}}, "obstacle, at Ipopt's solution");
+  for (const Outcome* out : {&at_sqp, &at_ipopt}) {
+    int binding = rows_beyond(out->rows, first_obstacle_row, 3);
+    for (int j = 0; j < 3; ++j) binding += agreement::count(out->rows, true, first_obstacle_row + j, Standing::at_lower);
+    EXPECT_GT(binding, 0) << "no obstacle row is active";
+  }
+}
+
+TEST_F(AircraftAgainstIpopt, AileronFailureInASteepTurn) {
   // The failure scenario just after its failure time: a left circle of radius 150 m (bank 59 deg),
   // the aileron rate bound shrinking towards 0.5 deg/s, level flight with free heading asked for.
   const flight::Scenario failure = load("aileron-failure");

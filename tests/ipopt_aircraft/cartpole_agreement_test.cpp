@@ -2,13 +2,15 @@
 // (generated at build time), so nothing is tuned to the aircraft alone: Ipopt's derivative
 // checker accepts the NLP's derivatives, and the generated solver's full SQP converges to Ipopt's
 // optimum when balancing near upright, swinging up with the force bound active, past the soft
-// rail limit, and with an obstacle just above the way of the pole tip.
+// rail limit, and with an obstacle in the way of the pole tip.
 #include <gtest/gtest.h>
 
 #include <cartpole_solver.hpp>
 #include <cmath>
 #include <cstdio>
 #include <memory>
+
+#include <ocpgen_reference/shifted_solution.hpp>
 
 #include "agreement.hpp"
 
@@ -113,11 +115,11 @@ TEST(CartpoleAgainstIpopt, PastTheSoftRailLimit) {
   EXPECT_GT(agreement::count(rows, true, rail_right_row, Standing::above), 0) << "no rail slack is positive";
 }
 
-// Disabled until it passes (docs/reference.md, "Open"): with an L1-only soft row the full SQP
-// cycles for 200 iterations and ends 0.11 away from Ipopt's optimum.
-TEST(CartpoleAgainstIpopt, DISABLED_ObstacleAboveTheTipsWay) {
+// An L1-only soft row (the tip's obstacle, weight 100) active at the optimum: the obstacle low
+// ahead of the tip's way, so that the tip must pass above it.
+TEST(CartpoleAgainstIpopt, ObstacleInTheTipsWay) {
   const auto p = parameters([](::cartpole::Solver& s) {
-    s.set_tip_obstacle_all({0.25, 0.9, 100.0, 100.0});  // just above the tip's way to upright
+    s.set_tip_obstacle_all({0.4, 0.8, 100.0, 100.0});
     s.set_tip_active_all({1.0, 0.0});
   });
   const auto rows = expect_sqp_reaches_ipopt({{0.3, M_PI - 0.2, 0.0, 0.0, 0.0}, p}, "obstacle");
@@ -125,6 +127,69 @@ TEST(CartpoleAgainstIpopt, DISABLED_ObstacleAboveTheTipsWay) {
                 agreement::count(rows, true, first_tip_row, Standing::below),
             0)
       << "the obstacle row is never active";
+}
+
+// With the obstacle just above the tip's way the NLP has (at least) two local minima, and from the
+// straight-line guess the two solvers reach different ones (measured: Ipopt f = 13.787, SQP
+// f = 15.689 after 24 iterations): each is a fixed point of the other solver, so both are KKT
+// points of the same NLP and the difference is the problem's, not the SQP's.
+TEST(CartpoleAgainstIpopt, ObstacleAboveTheTipsWayHasTwoLocalMinima) {
+  const auto p = parameters([](::cartpole::Solver& s) {
+    s.set_tip_obstacle_all({0.25, 0.9, 100.0, 100.0});
+    s.set_tip_active_all({1.0, 0.0});
+  });
+  const State x0{0.3, M_PI - 0.2, 0.0, 0.0, 0.0};
+  const ref::Guess<Model> guess = straight_line_guess(x0);
+  ocpgen::Status status{};
+  const auto sqp = agreement::sqp_from<Model>(x0, p, guess, status);
+  ASSERT_EQ(status, ocpgen::Status::success) << "KKT residual " << sqp->stats().kkt_residual;
+  const auto ipopt = ref::solve<Model>(x0, p, guess, agreement::ipopt_options());
+  ASSERT_TRUE(ipopt.converged) << ipopt.status_name;
+  const auto sqp_point = agreement::trajectory_of(*sqp);
+  const auto ipopt_point = agreement::trajectory_of(ipopt);
+  // Ipopt from the SQP's solution, and the SQP from Ipopt's, stay where they start.
+  const auto ipopt_again = ref::solve<Model>(x0, p, ref::Guess<Model>{sqp_point.x, sqp_point.u}, agreement::ipopt_options());
+  EXPECT_TRUE(ipopt_again.converged) << ipopt_again.status_name;
+  const agreement::Comparison at_sqp = agreement::compare<Model>(agreement::trajectory_of(ipopt_again), sqp_point, p);
+  EXPECT_LT(at_sqp.primal, 1e-6);
+  EXPECT_LT(at_sqp.objective, 1e-8);
+  EXPECT_TRUE(at_sqp.active_set_differences.empty());
+  const auto sqp_again = agreement::sqp_from<Model>(x0, p, ref::Guess<Model>{ipopt_point.x, ipopt_point.u}, status);
+  EXPECT_EQ(status, ocpgen::Status::success);
+  const agreement::Comparison at_ipopt = agreement::compare<Model>(ipopt_point, agreement::trajectory_of(*sqp_again), p);
+  EXPECT_LT(at_ipopt.primal, 1e-6);
+  EXPECT_LT(at_ipopt.objective, 1e-8);
+  EXPECT_TRUE(at_ipopt.active_set_differences.empty());
+  std::printf("two minima: Ipopt f = %.10g, SQP f = %.10g (%d iterations); cross-started: %d Ipopt, %d SQP iterations\n",
+              ipopt.objective, agreement::objective<Model>(sqp_point, p), sqp->stats().sqp_iterations,
+              ipopt_again.iterations, sqp_again->stats().sqp_iterations);
+}
+
+// The NMPC warm start (reference/shifted_solution.hpp): node k takes node k+1's variables and
+// multipliers, x_N is the old x_N flown by the repeated last control, the initial row's multiplier
+// is the old first continuity multiplier negated; the next step's problem, from the old x_1,
+// converges from it.
+TEST(CartpoleAgainstIpopt, ShiftedSolutionIsTheNextStepsWarmStart) {
+  const State x0{0.3, M_PI - 0.2, 0.0, 0.0, 0.0};
+  const ref::Parameters<Model> p = nominal();
+  const auto s = ref::solve<Model>(x0, p, straight_line_guess(x0), agreement::ipopt_options());
+  ASSERT_TRUE(s.converged) << s.status_name;
+  const ref::Solution<Model> shifted = ref::shifted_solution<Model>(s, p);
+  for (int k = 0; k < Model::N; ++k) EXPECT_EQ(shifted.x[k], s.x[k + 1]) << k;
+  for (int k = 0; k + 1 < Model::N; ++k) EXPECT_EQ(shifted.u[k], s.u[k + 1]) << k;
+  EXPECT_EQ(shifted.u[Model::N - 1], s.u[Model::N - 1]);
+  for (int i = 0; i < Model::nx; ++i) EXPECT_EQ(shifted.pi[0][i], -s.pi[1][i]) << i;
+  ocpgen::Integrator<Model> integrator;
+  std::array<double, Model::nx> flown{};
+  ASSERT_EQ(integrator.integrate(s.x[Model::N].data(), s.u[Model::N - 1].data(), p[Model::N - 1].data(), flown.data(),
+                                 nullptr, nullptr),
+            ocpgen::Status::success);
+  for (int i = 0; i < Model::nx; ++i) EXPECT_NEAR(shifted.x[Model::N][i], flown[i], 1e-12) << i;
+  const auto warm = ref::solve<Model>(s.x[1], p, shifted, agreement::ipopt_options());
+  const auto cold = ref::solve<Model>(s.x[1], p, straight_line_guess(s.x[1]), agreement::ipopt_options());
+  EXPECT_TRUE(warm.converged) << warm.status_name;
+  EXPECT_NEAR(warm.objective, cold.objective, 1e-8 * std::abs(cold.objective));
+  std::printf("next step: warm from the shifted solution %d iterations, cold %d\n", warm.iterations, cold.iterations);
 }
 
 }  // namespace

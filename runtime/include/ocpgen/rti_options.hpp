@@ -18,8 +18,13 @@ struct RtiOptions {
   // Full SQP (sqp()): stop when the KKT residual is below the tolerance.
   double sqp_tolerance = 1e-8;
   int sqp_max_iterations = 50;
+  // sqp() solves its QPs to at most this times sqp_tolerance (every IpmOptions tolerance).
+  double sqp_qp_tolerance_ratio = 0.01;
   double armijo = 1e-4;    // sufficient-decrease fraction of the merit line search
-  double min_step = 1e-6;  // smallest line-search step before giving up with a full step
+  double min_step = 1e-6;  // smallest line-search step; below it the step is taken anyway
+  // When the full step fails the Armijo test, try it once with a second-order correction
+  // (rti_sqp.hpp; Nocedal & Wright 2006, sec. 15.6) before backtracking.
+  bool second_order_correction = true;
   // Optional clock: times every phase, and sqp() stops with Status::deadline once it has run
   // for sqp_time_budget seconds (the best iterate so far is kept).
   ClockFunction clock = nullptr;
@@ -31,6 +36,7 @@ struct RtiStats {
   Status qp_status = Status::success;  // of the last QP
   int qp_iterations = 0;               // of the last QP
   int sqp_iterations = 0;              // of the last sqp() call
+  int second_order_corrections = 0;    // accepted corrected steps of the last sqp() call
   double kkt_residual = 0.0;           // last computed by sqp()
   double step_length = 1.0;            // last line-search step of sqp()
   long preparations = 0, feedbacks = 0, shifts = 0, qp_solves = 0, failures = 0;

@@ -4,8 +4,21 @@
 //   phi(w) = f(w) + sum soft penalties(w) + nu * (L1 norm of the violated hard constraints)
 // with the slacks eliminated at their optimal values, Armijo condition
 //   phi(w + alpha d) <= phi(w) + eta alpha D,   D = m(d) - m(0) - nu * infeasibility(w),
-// where m is the QP model (Nocedal & Wright 2006, sec. 18.3, with the predicted reduction in
-// place of the directional derivative); nu >= 1.1 max |multiplier| keeps phi exact (Han 1977).
+// where m is the QP model with its slacks eliminated the same way, evaluated at the step (Nocedal
+// & Wright 2006, sec. 18.3, with the predicted reduction in place of the directional derivative);
+// nu >= 1.1 max |multiplier| keeps phi exact (Han 1977).
+//
+// Two remedies for the Maratos effect and for rounding near the solution (both measured on the
+// aircraft and the cart-pole, docs/reference.md):
+// - Second-order correction (Nocedal & Wright 2006, sec. 15.6 and Algorithm 18.3): if the full
+//   step fails the Armijo test, the QP is solved once more with every nonlinear row (continuity,
+//   path rows) shifted by its second-order error at the trial point, c(w + d) - c(w) - J d, and
+//   the corrected full step is tried with the same D before backtracking along d.
+// - D is the exact model change at the step, not the QP solver's objective: an interior-point
+//   solution's objective is off by about its complementarity, which near the solution is larger
+//   than D and of either sign. A full step whose |D| is below what the test can resolve (the
+//   merit's rounding, merit_resolution |phi|, plus the QP's inexactness, |QP objective - m(d)|)
+//   cannot be judged by phi: it is taken unless phi rises by more than that.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -27,15 +40,119 @@ inline double violation(double v, double lower, double upper) noexcept {
   return std::max(0.0, lower - v) + std::max(0.0, v - upper);
 }
 
+// A change of the merit below this fraction of |phi| is rounding: phi sums a few thousand terms.
+inline constexpr double merit_resolution = 1e-12;
+
+// The QP model at the step d with the soft rows' slacks at their optimal values: the quadratic
+// cost plus the slack penalties of the linearised soft rows (the m(d) of the Armijo test).
+template <class Qp, class Sol>
+double model_at_step(const Qp& q, const Sol& d) noexcept {
+  constexpr auto dm = Qp::dims;
+  double m = 0.0;
+  for (int k = 0; k < dm.N; ++k) {
+    const auto& dx = d.x[k];
+    const auto& du = d.u[k];
+    m += 0.5 * dx.dot(q.Q[k] * dx) + du.dot(q.S[k] * dx) + 0.5 * du.dot(q.R[k] * du) + q.q[k].dot(dx) +
+         q.r[k].dot(du);
+    if constexpr (dm.ns > 0) {
+      const qp::Vec<dm.ng> g = q.C[k] * dx + q.D[k] * du;
+      for (int j = 0; j < dm.ns; ++j) {
+        const int i = q.idxs[k](j);
+        m += soft_penalty(g(i), q.lg[k](i), q.ug[k](i), q.zl[k](j), q.zu[k](j), q.Zl[k](j), q.Zu[k](j));
+      }
+    }
+  }
+  const auto& dxN = d.x[dm.N];
+  m += 0.5 * dxN.dot(q.Q[dm.N] * dxN) + q.q[dm.N].dot(dxN);
+  if constexpr (dm.nsN > 0) {
+    const qp::Vec<dm.ngN> g = q.CN * dxN;
+    for (int j = 0; j < dm.nsN; ++j) {
+      const int i = q.idxsN(j);
+      m += soft_penalty(g(i), q.lgN(i), q.ugN(i), q.zlN(j), q.zuN(j), q.ZlN(j), q.ZuN(j));
+    }
+  }
+  return m;
+}
+
 }  // namespace rti_detail
 
 template <OcpModel M>
 Status RtiSolver<M>::sqp(const State& x0) noexcept {
   const double start = now();
   stats_.sqp_iterations = 0;
+  stats_.second_order_corrections = 0;
   if (!all_finite(x0.data(), nx)) return finish(Status::nonfinite_input);
+  // The QP solved well below the KKT target: its residuals are the step's error, and the KKT
+  // residual is measured with its multipliers, so a QP stopped at the target leaves the SQP
+  // there (measured: pendulum fixed point moved by 8e-8, KKT stalling at 2.6e-8 with 1e-8 QPs).
+  // A QP that fails at the tight tolerances is solved again at the user's (measured: the aircraft
+  // U-turn's QPs stop with numerical_failure at 1e-10).
+  const qp::IpmOptions qp_options_saved = ipm_.options();
+  qp::IpmOptions qp_options_tight = qp_options_saved;
+  {
+    const double t = options_.sqp_qp_tolerance_ratio * options_.sqp_tolerance;
+    qp::IpmOptions& o = qp_options_tight;
+    o.tol_stat = std::min(o.tol_stat, t);
+    o.tol_eq = std::min(o.tol_eq, t);
+    o.tol_ineq = std::min(o.tol_ineq, t);
+    o.tol_comp = std::min(o.tol_comp, t);
+  }
+  const auto solve_sqp_qp = [&]() {
+    ipm_.options() = qp_options_tight;
+    Status qs = solve_qp(x0);
+    if (!qp_usable(qs)) {
+      ipm_.options() = qp_options_saved;
+      qs = solve_qp(x0);
+    }
+    return qs;
+  };
   double penalty = 0.0;
   Status s = Status::success;
+  // The trial point: the iterate plus alpha times the QP step.
+  const auto set_trial = [this](double alpha) {
+    for (int k = 0; k <= N; ++k) {
+      for (int i = 0; i < nx; ++i) x_trial_[k][i] = x_[k][i] + alpha * qp_solution_.x[k](i);
+    }
+    for (int k = 0; k < N; ++k) {
+      for (int i = 0; i < nu; ++i) u_trial_[k][i] = u_[k][i] + alpha * qp_solution_.u[k](i);
+    }
+  };
+  // The QP's nonlinear rows shifted by their second-order error at the trial point (the full
+  // step): b_k += c_k(w + d) - (b_k + A_k dx_k + B_k du_k - dx_{k+1}), and the path rows' bounds
+  // by h(w + d) - (h(w) + C dx + D du). The next preparation() rebuilds the QP.
+  const auto correct_qp = [this]() -> bool {
+    State x_end;
+    qp::Vec<nh> h;
+    qp::Mat<nh, nx> Jhx;
+    qp::Mat<nh, nu> Jhu;
+    for (int k = 0; k < N; ++k) {
+      const double* x = x_trial_[k].data();
+      const double* u = u_trial_[k].data();
+      const double* p = p_[k].data();
+      if (integrator_.integrate(warm_[k], x, u, p, x_end.data(), nullptr, nullptr) != Status::success)
+        return false;
+      const qp::Vec<nx> linear = qp_.b[k] + qp_.A[k] * qp_solution_.x[k] + qp_.B[k] * qp_solution_.u[k] -
+                                 qp_solution_.x[k + 1];
+      for (int i = 0; i < nx; ++i) qp_.b[k](i) += x_end[i] - x_trial_[k + 1][i] - linear(i);
+      M::stage_constraint(x, u, p, h.data(), Jhx.data(), Jhu.data());
+      const qp::Vec<nh> moved = qp_.C[k] * qp_solution_.x[k] + qp_.D[k] * qp_solution_.u[k];
+      for (int i = 0; i < nh; ++i) {
+        const double shift = h(i) - h_[k][i] - moved(i);
+        qp_.lg[k](i) -= shift;
+        qp_.ug[k](i) -= shift;
+      }
+    }
+    qp::Vec<nhN> hN;
+    qp::Mat<nhN, nx> JhN;
+    M::terminal_constraint(x_trial_[N].data(), p_[N].data(), hN.data(), JhN.data());
+    const qp::Vec<nhN> movedN = qp_.CN * qp_solution_.x[N];
+    for (int i = 0; i < nhN; ++i) {
+      const double shift = hN(i) - hN_[i] - movedN(i);
+      qp_.lgN(i) -= shift;
+      qp_.ugN(i) -= shift;
+    }
+    return true;
+  };
   for (;;) {
     s = preparation();
     if (s != Status::success) break;
@@ -49,35 +166,56 @@ Status RtiSolver<M>::sqp(const State& x0) noexcept {
       s = Status::deadline;
       break;
     }
-    s = solve_qp(x0);
+    s = solve_sqp_qp();
     if (!qp_usable(s)) break;
     penalty = std::max(penalty, 1.1 * max_multiplier() + 1e-8);
-    const double predicted = qp_solution_.objective - soft_penalty_at_linearisation() -
-                             penalty * infeasibility_at_linearisation();
+    const double model = rti_detail::model_at_step(qp_, qp_solution_);
+    const double predicted = model - soft_penalty_at_linearisation() - penalty * infeasibility_at_linearisation();
     x_trial_ = x_;
     u_trial_ = u_;
     bool ok = true;
     const double phi0 = merit(x0, penalty, ok);
+    // What the Armijo test cannot resolve: the merit's rounding, plus the QP's own inexactness
+    // (its objective, with its interior slacks, against the model at its step).
+    const double resolution = rti_detail::merit_resolution * std::max(1.0, std::abs(phi0)) +
+                              std::abs(qp_solution_.objective - model);
+    const auto sufficient = [&](double alpha, double phi) {
+      return phi <= phi0 + options_.armijo * alpha * std::min(predicted, 0.0);
+    };
     double alpha = 1.0;
-    for (;;) {
-      for (int k = 0; k <= N; ++k) {
-        for (int i = 0; i < nx; ++i) x_trial_[k][i] = x_[k][i] + alpha * qp_solution_.x[k](i);
+    set_trial(1.0);
+    ok = true;
+    double phi = merit(x0, penalty, ok);
+    bool accepted = ok && (sufficient(1.0, phi) || (-predicted <= resolution && phi <= phi0 + resolution));
+    if (!accepted && options_.second_order_correction) {
+      duals_ = qp_solution_;  // d, kept while the corrected QP is solved (duals_ is rewritten below)
+      if (correct_qp() && qp_usable(solve_sqp_qp())) {
+        set_trial(1.0);
+        ok = true;
+        phi = merit(x0, penalty, ok);
+        accepted = ok && sufficient(1.0, phi);
       }
-      for (int k = 0; k < N; ++k) {
-        for (int i = 0; i < nu; ++i) u_trial_[k][i] = u_[k][i] + alpha * qp_solution_.u[k](i);
+      if (accepted) {
+        ++stats_.second_order_corrections;
+      } else {
+        qp_solution_ = duals_;
       }
-      ok = true;
-      const double phi = merit(x0, penalty, ok);
-      const bool accepted = ok && phi <= phi0 + options_.armijo * alpha * std::min(predicted, 0.0);
-      if (accepted || alpha * 0.5 < options_.min_step) break;
-      alpha *= 0.5;
     }
+    while (!accepted && alpha * 0.5 >= options_.min_step) {
+      alpha *= 0.5;
+      set_trial(alpha);
+      ok = true;
+      phi = merit(x0, penalty, ok);
+      accepted = ok && sufficient(alpha, phi);
+    }
+    if (!accepted) set_trial(alpha);
     x_ = x_trial_;
     u_ = u_trial_;
     duals_ = qp_solution_;
     stats_.step_length = alpha;
     ++stats_.sqp_iterations;
   }
+  ipm_.options() = qp_options_saved;
   stats_.sqp_time = elapsed_since(start);
   return finish(s);
 }
