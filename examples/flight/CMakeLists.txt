@@ -18,6 +18,12 @@ target_include_directories(flight_sim_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flight_sim_lib PUBLIC ocpgen::runtime Eigen3::Eigen Boost::boost fmt::fmt)
 ocpgen_warnings(flight_sim_lib)
 
-add_executable(flight_sim main.cpp nmpc_controller.cpp)
-target_link_libraries(flight_sim PRIVATE flight_sim_lib aircraft_solver CLI11::CLI11)
+# The generated-solver controller is the build's one heavy unit (~1 min): compiled once, linked by
+# flight_sim and examples/rti_vs_nmpc.
+add_library(flight_nmpc_controller STATIC nmpc_controller.cpp)
+target_link_libraries(flight_nmpc_controller PUBLIC flight_sim_lib aircraft_solver)
+ocpgen_warnings(flight_nmpc_controller)
+
+add_executable(flight_sim main.cpp)
+target_link_libraries(flight_sim PRIVATE flight_nmpc_controller CLI11::CLI11)
 ocpgen_warnings(flight_sim)
