@@ -11,9 +11,10 @@ namespace ocpgen::qp::test {
 namespace {
 
 template <Dims dm>
-void solve_repeatedly(benchmark::State& state, const OcpQp<dm>& qp) {
+void solve_repeatedly(benchmark::State& state, const OcpQp<dm>& qp, bool scale_mu0 = false) {
   auto sol = std::make_unique<OcpQpSolution<dm>>();
   auto solver = std::make_unique<RiccatiIpm<dm>>();
+  solver->options().scale_mu0 = scale_mu0;
   Status status = Status::success;
   for (auto _ : state) {
     status = solver->solve(qp, *sol);
@@ -34,6 +35,15 @@ void BM_Aircraft(benchmark::State& state) {
   solve_repeatedly(state, *qp);
 }
 BENCHMARK(BM_Aircraft<20>)->Name("aircraft/N:20")->Unit(benchmark::kMicrosecond);
+
+// The same cold start with IpmOptions::scale_mu0 (mu0 raised to the largest linear cost term).
+void BM_AircraftScaledMu0(benchmark::State& state) {
+  constexpr Dims dm = aircraft_dims(20);
+  auto qp = std::make_unique<OcpQp<dm>>();
+  fill_aircraft_qp(read_ocpqp_text(aircraft_qp_path()), *qp);
+  solve_repeatedly(state, *qp, true);
+}
+BENCHMARK(BM_AircraftScaledMu0)->Name("aircraft_scaled_mu0/N:20")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Aircraft<50>)->Name("aircraft/N:50")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Aircraft<100>)->Name("aircraft/N:100")->Unit(benchmark::kMicrosecond);
 

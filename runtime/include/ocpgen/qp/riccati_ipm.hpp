@@ -11,7 +11,9 @@
 #include <array>
 #include <cmath>
 
+#include "ocpgen/qp/fixed_gemm.hpp"
 #include "ocpgen/qp/ocp_qp.hpp"
+#include "ocpgen/qp/small_cholesky.hpp"
 #include "ocpgen/qp/stage_inequalities.hpp"
 #include "ocpgen/status.hpp"
 
@@ -29,6 +31,12 @@ struct IpmOptions {
   bool warm_start = false;         // start from the content of the solution object
   double warm_start_floor = 1e-4;  // warm start: slacks and multipliers raised to at least this
   double mu0 = 1.0;                // cold start: initial complementarity lam .* t
+  // cold start: mu0 raised to the largest linear cost coefficient (|q|, |r|, |zl|, |zu|), so
+  // that the first multipliers lam = mu0 / t are of the size the stationarity conditions ask for
+  // (aircraft_N20: 10 iterations instead of 15). Off by default: on two random QPs of
+  // tests/qp/ipopt_comparison_test.cpp it stops, at the same tolerances, at a point further from
+  // Ipopt's (duals 1e-4 apart, objective 5e-8 relative on a degenerate one).
+  bool scale_mu0 = false;
   double fraction_to_boundary = 0.995;
   double infeasibility_dual_bound = 1e10;  // multipliers beyond this: declared infeasible
 };
@@ -50,6 +58,10 @@ class RiccatiIpm {
   static constexpr int N = dm.N, nx = dm.nx, nu = dm.nu;
   static constexpr int nc = dm.nbx + dm.nbu + dm.ng;  // stacked rows of a stage k < N
   static constexpr int ncN = dm.nbx + dm.ngN;         // stacked rows of stage N
+  static constexpr int nz = nu + nx;                  // stage variables z = [u; x]
+  // row counts padded to whole SIMD registers for the Riccati products (padding rows are zero);
+  // nzp also covers H_xu read with nxp rows from row nu
+  static constexpr int nxp = kernel::padded(nx), nzp = kernel::padded(nu + nxp);
 
   // Solves qp. On success, max_iterations and infeasible-by-divergence `sol` holds the last
   // iterate; on any other failure the last finite iterate, the warm start or zeros.
@@ -64,16 +76,19 @@ class RiccatiIpm {
   using VecU = Vec<nu>;
   using VecC = Vec<nc>;
   using VecCN = Vec<ncN>;
+  using VecZ = Vec<nz>;
 
   static bool data_finite(const OcpQp<dm>& qp) noexcept;
   static void make_safe(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexcept;
   void clear_workspace() noexcept;
   bool load(const OcpQp<dm>& qp) noexcept;
+  double linear_cost_scale(const OcpQp<dm>& qp) const noexcept;
   void start(const OcpQp<dm>& qp, const OcpQpSolution<dm>& sol) noexcept;
   VecC stage_rows(const OcpQp<dm>& qp, int k, const VecX& x, const VecU& u) const noexcept;
   VecCN terminal_rows(const OcpQp<dm>& qp, const VecX& x) const noexcept;
   void evaluate_residuals(const OcpQp<dm>& qp) noexcept;
   void build_gradients(const OcpQp<dm>& qp) noexcept;
+  void add_stage_weights(const OcpQp<dm>& qp, int k, Mat<nzp, nz>& H) const noexcept;
   bool factorise(const OcpQp<dm>& qp) noexcept;
   void solve_newton(const OcpQp<dm>& qp) noexcept;
   double max_step() const noexcept;
@@ -85,21 +100,29 @@ class RiccatiIpm {
   IpmOptions options_;
   IpmStats stats_;
   double n_ineq_ = 0.0;
+  // stage data stacked in z = [u; x] (copied by load): one product per Riccati step instead of
+  // one per block; RSQ = [R S; S' Q], BAt = [B A]' and DCt = [D C]' with rows padded to nzp
+  std::array<Mat<nz, nz>, N> RSQ_;
+  std::array<Mat<nzp, nx>, N> BAt_;
+  std::array<Mat<nzp, dm.ng>, N> DCt_;
   // iterate (x_[0] = x0 throughout)
   std::array<VecX, N + 1> x_;
   std::array<VecU, N> u_;
   std::array<VecX, N> pi_;
   std::array<StageInequalities<nc, dm.ns>, N> ineq_;
   StageInequalities<ncN, dm.nsN> ineqN_;
-  // Newton system: dynamics residual e = x_{k+1} - A x - B u - b, gradients g, Riccati factors
+  // Newton system: dynamics residual e = x_{k+1} - A x - B u - b, cost gradient at the iterate
+  // (f0, once per iteration), gradients g = f0 + J' gamma, Riccati factors
   std::array<VecX, N> e_;
-  std::array<VecX, N + 1> gx_;
-  std::array<VecU, N> gu_;
-  std::array<Mat<nx, nx>, N + 1> P_;
+  std::array<VecZ, N> f0_;
+  VecX f0N_;
+  std::array<VecZ, N> g_;
+  VecX gN_;
+  std::array<Mat<nxp, nx>, N + 1> P_;  // rows padded to nxp
   std::array<VecX, N + 1> p_;
-  std::array<Mat<nu, nx>, N> K_;
+  std::array<Mat<nxp, nu>, N> Kt_;  // K' (du = K dx + kff), rows padded to nxp
   std::array<VecU, N> kff_;
-  std::array<Eigen::LLT<Mat<nu, nu>>, N> Rbar_;
+  std::array<Mat<nu, nu>, N> Lr_;  // Cholesky factor of the reduced Hessian H_uu
   // step
   std::array<VecX, N + 1> dx_;
   std::array<VecU, N> du_;

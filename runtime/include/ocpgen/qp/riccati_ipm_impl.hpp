@@ -75,12 +75,15 @@ void RiccatiIpm<dm>::make_safe(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noex
 // term) must leave nothing that the next call could read.
 template <Dims dm>
 void RiccatiIpm<dm>::clear_workspace() noexcept {
-  for (auto* a : {&x_, &gx_, &p_, &dx_}) for (auto& v : *a) v.setZero();
+  for (auto* a : {&x_, &p_, &dx_}) for (auto& v : *a) v.setZero();
   for (auto* a : {&pi_, &e_, &pi_new_}) for (auto& v : *a) v.setZero();
-  for (auto* a : {&u_, &gu_, &kff_, &du_}) for (auto& v : *a) v.setZero();
+  for (auto* a : {&u_, &kff_, &du_}) for (auto& v : *a) v.setZero();
+  for (auto* a : {&f0_, &g_}) for (auto& v : *a) v.setZero();
+  f0N_.setZero();
+  gN_.setZero();
   for (auto& m : P_) m.setZero();
-  for (auto& m : K_) m.setZero();
-  for (auto& f : Rbar_) f.compute(Mat<nu, nu>::Identity());
+  for (auto& m : Kt_) m.setZero();
+  for (auto& m : Lr_) m.setIdentity();
   for (auto& in : ineq_) in.clear_workspace();
   ineqN_.clear_workspace();
 }
@@ -89,6 +92,15 @@ template <Dims dm>
 bool RiccatiIpm<dm>::load(const OcpQp<dm>& qp) noexcept {
   bool consistent = true;
   for (int k = 0; k < N; ++k) {
+    RSQ_[k] << qp.R[k], qp.S[k], qp.S[k].transpose(), qp.Q[k];
+    BAt_[k].template bottomRows<nzp - nz>().setZero();
+    BAt_[k].template topRows<nu>() = qp.B[k].transpose();
+    BAt_[k].template middleRows<nx>(nu) = qp.A[k].transpose();
+    if constexpr (dm.ng > 0) {
+      DCt_[k].template bottomRows<nzp - nz>().setZero();
+      DCt_[k].template topRows<nu>() = qp.D[k].transpose();
+      DCt_[k].template middleRows<nx>(nu) = qp.C[k].transpose();
+    }
     VecC lower, upper, present = VecC::Ones();
     lower << qp.lbx[k], qp.lbu[k], qp.lg[k];
     upper << qp.ubx[k], qp.ubu[k], qp.ug[k];
@@ -113,6 +125,20 @@ bool RiccatiIpm<dm>::load(const OcpQp<dm>& qp) noexcept {
 }
 
 template <Dims dm>
+double RiccatiIpm<dm>::linear_cost_scale(const OcpQp<dm>& qp) const noexcept {
+  double s = qp.q[N].cwiseAbs().maxCoeff();
+  if constexpr (dm.nsN > 0)
+    s = std::max({s, qp.zlN.cwiseAbs().maxCoeff(), qp.zuN.cwiseAbs().maxCoeff()});
+  for (int k = 0; k < N; ++k) {
+    s = std::max(s, qp.r[k].cwiseAbs().maxCoeff());
+    if (k > 0) s = std::max(s, qp.q[k].cwiseAbs().maxCoeff());  // q_0 multiplies the fixed x0
+    if constexpr (dm.ns > 0)
+      s = std::max({s, qp.zl[k].cwiseAbs().maxCoeff(), qp.zu[k].cwiseAbs().maxCoeff()});
+  }
+  return s;
+}
+
+template <Dims dm>
 typename RiccatiIpm<dm>::VecC RiccatiIpm<dm>::stage_rows(const OcpQp<dm>& qp, int k,
                                                          const VecX& x,
                                                          const VecU& u) const noexcept {
@@ -120,8 +146,9 @@ typename RiccatiIpm<dm>::VecC RiccatiIpm<dm>::stage_rows(const OcpQp<dm>& qp, in
   for (int i = 0; i < dm.nbx; ++i) c(i) = x(qp.idxbx[k](i));
   for (int i = 0; i < dm.nbu; ++i) c(dm.nbx + i) = u(qp.idxbu[k](i));
   if constexpr (dm.ng > 0) {
-    c.template tail<dm.ng>().noalias() = qp.C[k] * x;
-    c.template tail<dm.ng>().noalias() += qp.D[k] * u;
+    VecZ z;
+    z << u, x;
+    c.template tail<dm.ng>().noalias() = DCt_[k].template topRows<nz>().transpose().lazyProduct(z);
   }
   return c;
 }
@@ -160,50 +187,58 @@ void RiccatiIpm<dm>::start(const OcpQp<dm>& qp, const OcpQpSolution<dm>& sol) no
     return;
   }
   for (int k = 1; k <= N; ++k) x_[k].setZero();
+  const double mu0 =
+      options_.scale_mu0 ? std::max(options_.mu0, linear_cost_scale(qp)) : options_.mu0;
   for (int k = 0; k < N; ++k) {
     u_[k].setZero();
     pi_[k].setZero();
-    ineq_[k].cold_start(stage_rows(qp, k, x_[k], u_[k]), options_.mu0);
+    ineq_[k].cold_start(stage_rows(qp, k, x_[k], u_[k]), mu0);
   }
-  ineqN_.cold_start(terminal_rows(qp, x_[N]), options_.mu0);
+  ineqN_.cold_start(terminal_rows(qp, x_[N]), mu0);
 }
 
 template <Dims dm>
 void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
   double stat = 0.0, eq = 0.0, ineq = 0.0, comp = 0.0;
   for (int k = 0; k < N; ++k) {
+    VecZ z;
+    z << u_[k], x_[k];
     ineq_[k].residuals(stage_rows(qp, k, x_[k], u_[k]));
-    e_[k].noalias() = x_[k + 1] - qp.A[k] * x_[k] - qp.B[k] * u_[k] - qp.b[k];
+    e_[k] = x_[k + 1] - qp.b[k];
+    e_[k].noalias() -= BAt_[k].template topRows<nz>().transpose().lazyProduct(z);
+    f0_[k].noalias() = RSQ_[k].transpose().lazyProduct(z);  // RSQ is symmetric
+    f0_[k].template head<nu>() += qp.r[k];
+    f0_[k].template tail<nx>() += qp.q[k];
     eq = std::max(eq, e_[k].cwiseAbs().maxCoeff());
     ineq = std::max(ineq, ineq_[k].primal_residual_max());
     comp = std::max(comp, ineq_[k].complementarity_max());
     stat = std::max(stat, ineq_[k].slack_stationarity_max());
+    // Lagrangian gradient, with the multiplier part lam_u - lam_l as gamma before linearisation
+    const VecC dual = ineq_[k].lamu - ineq_[k].laml;
+    Vec<nzp> r;
+    kernel::gemv<nzp, nx, nzp, false>(BAt_[k].data(), pi_[k].data(), r.data());
+    if constexpr (dm.ng > 0)
+      kernel::gemv<nzp, dm.ng, nzp, true>(DCt_[k].data(), dual.data() + dm.nbx + dm.nbu, r.data());
+    r.template head<nz>() += f0_[k];
+    for (int i = 0; i < dm.nbu; ++i) r(qp.idxbu[k](i)) += dual(dm.nbx + i);
+    stat = std::max(stat, r.template head<nu>().cwiseAbs().maxCoeff());
+    if (k == 0) continue;
+    r.template segment<nx>(nu) -= pi_[k - 1];
+    for (int i = 0; i < dm.nbx; ++i) r(nu + qp.idxbx[k](i)) += dual(i);
+    stat = std::max(stat, r.template segment<nx>(nu).cwiseAbs().maxCoeff());
   }
   ineqN_.residuals(terminal_rows(qp, x_[N]));
   ineq = std::max(ineq, ineqN_.primal_residual_max());
   comp = std::max(comp, ineqN_.complementarity_max());
   stat = std::max(stat, ineqN_.slack_stationarity_max());
-  // Lagrangian gradient, with the multiplier part lam_u - lam_l as gamma before linearisation
-  for (int k = 0; k <= N; ++k) {
-    if (k < N) {
-      const VecC dual = ineq_[k].lamu - ineq_[k].laml;
-      VecU ru = qp.R[k] * u_[k] + qp.S[k] * x_[k] + qp.r[k] + qp.B[k].transpose() * pi_[k];
-      if constexpr (dm.ng > 0) ru.noalias() += qp.D[k].transpose() * dual.template tail<dm.ng>();
-      for (int i = 0; i < dm.nbu; ++i) ru(qp.idxbu[k](i)) += dual(dm.nbx + i);
-      stat = std::max(stat, ru.cwiseAbs().maxCoeff());
-      if (k == 0) continue;
-      VecX rx = qp.Q[k] * x_[k] + qp.S[k].transpose() * u_[k] + qp.q[k] +
-                qp.A[k].transpose() * pi_[k] - pi_[k - 1];
-      if constexpr (dm.ng > 0) rx.noalias() += qp.C[k].transpose() * dual.template tail<dm.ng>();
-      for (int i = 0; i < dm.nbx; ++i) rx(qp.idxbx[k](i)) += dual(i);
-      stat = std::max(stat, rx.cwiseAbs().maxCoeff());
-    } else {
-      const VecCN dual = ineqN_.lamu - ineqN_.laml;
-      VecX rx = qp.Q[N] * x_[N] + qp.q[N] - pi_[N - 1];
-      if constexpr (dm.ngN > 0) rx.noalias() += qp.CN.transpose() * dual.template tail<dm.ngN>();
-      for (int i = 0; i < dm.nbx; ++i) rx(qp.idxbx[N](i)) += dual(i);
-      stat = std::max(stat, rx.cwiseAbs().maxCoeff());
-    }
+  {
+    const VecCN dual = ineqN_.lamu - ineqN_.laml;
+    f0N_.noalias() = qp.Q[N] * x_[N];
+    f0N_ += qp.q[N];
+    VecX rx = f0N_ - pi_[N - 1];
+    if constexpr (dm.ngN > 0) rx.noalias() += qp.CN.transpose() * dual.template tail<dm.ngN>();
+    for (int i = 0; i < dm.nbx; ++i) rx(qp.idxbx[N](i)) += dual(i);
+    stat = std::max(stat, rx.cwiseAbs().maxCoeff());
   }
   double comp_sum = ineqN_.complementarity_sum();
   for (int k = 0; k < N; ++k) comp_sum += ineq_[k].complementarity_sum();
@@ -218,69 +253,81 @@ void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
   stats_.mu = n_ineq_ > 0.0 ? comp_sum / n_ineq_ : 0.0;
 }
 
-// Cost gradient plus J' gamma (gamma from the latest linearise), without the dynamics multipliers.
+// Cost gradient (f0, from evaluate_residuals) plus J' gamma (gamma from the latest linearise),
+// without the dynamics multipliers.
 template <Dims dm>
 void RiccatiIpm<dm>::build_gradients(const OcpQp<dm>& qp) noexcept {
   for (int k = 0; k < N; ++k) {
     const VecC& g = ineq_[k].gamma;
-    gu_[k].noalias() = qp.R[k] * u_[k] + qp.S[k] * x_[k] + qp.r[k];
-    if constexpr (dm.ng > 0) gu_[k].noalias() += qp.D[k].transpose() * g.template tail<dm.ng>();
-    for (int i = 0; i < dm.nbu; ++i) gu_[k](qp.idxbu[k](i)) += g(dm.nbx + i);
+    g_[k] = f0_[k];
+    if constexpr (dm.ng > 0) {
+      Vec<nzp> jg;
+      kernel::gemv<nzp, dm.ng, nzp, false>(DCt_[k].data(), g.data() + dm.nbx + dm.nbu, jg.data());
+      g_[k] += jg.template head<nz>();
+    }
+    for (int i = 0; i < dm.nbu; ++i) g_[k](qp.idxbu[k](i)) += g(dm.nbx + i);
     if (k == 0) continue;
-    gx_[k].noalias() = qp.Q[k] * x_[k] + qp.S[k].transpose() * u_[k] + qp.q[k];
-    if constexpr (dm.ng > 0) gx_[k].noalias() += qp.C[k].transpose() * g.template tail<dm.ng>();
-    for (int i = 0; i < dm.nbx; ++i) gx_[k](qp.idxbx[k](i)) += g(i);
+    for (int i = 0; i < dm.nbx; ++i) g_[k](nu + qp.idxbx[k](i)) += g(i);
   }
   const VecCN& g = ineqN_.gamma;
-  gx_[N].noalias() = qp.Q[N] * x_[N] + qp.q[N];
-  if constexpr (dm.ngN > 0) gx_[N].noalias() += qp.CN.transpose() * g.template tail<dm.ngN>();
-  for (int i = 0; i < dm.nbx; ++i) gx_[N](qp.idxbx[N](i)) += g(i);
+  gN_ = f0N_;
+  if constexpr (dm.ngN > 0) gN_.noalias() += qp.CN.transpose() * g.template tail<dm.ngN>();
+  for (int i = 0; i < dm.nbx; ++i) gN_(qp.idxbx[N](i)) += g(i);
 }
 
-// Backward Riccati factorisation of the condensed Newton matrix (depends on the weights w only).
+// Barrier weights of stage k added to the lower triangle of its stacked Hessian: the general rows
+// as DC' diag(w) DC, the boxes as diagonal terms (no selection matrices).
+template <Dims dm>
+void RiccatiIpm<dm>::add_stage_weights(const OcpQp<dm>& qp, int k, Mat<nzp, nz>& H) const noexcept {
+  const auto& w = ineq_[k].w;
+  if constexpr (dm.ng > 0) {
+    Mat<nzp, dm.ng> WDCt;  // (diag(w) DC)'
+    WDCt.noalias() = DCt_[k] * w.template tail<dm.ng>().asDiagonal();
+    kernel::gemm<nzp, dm.ng, nz, nzp, nzp, nzp, true, true, true>(DCt_[k].data(), WDCt.data(),
+                                                                    H.data());
+  }
+  for (int i = 0; i < dm.nbu; ++i) H(qp.idxbu[k](i), qp.idxbu[k](i)) += w(dm.nbx + i);
+  if (k == 0) return;
+  for (int i = 0; i < dm.nbx; ++i) H(nu + qp.idxbx[k](i), nu + qp.idxbx[k](i)) += w(i);
+}
+
+// Backward Riccati factorisation of the condensed Newton matrix (depends on the weights w only):
+// H = [R S; S' Q] + [B A]' P [B A] + barrier terms (lower triangle only), K = -H_uu^{-1} H_xu',
+// P = H_xx + H_xu K, mirrored to full storage for the next product.
 template <Dims dm>
 bool RiccatiIpm<dm>::factorise(const OcpQp<dm>& qp) noexcept {
   {
     const auto& w = ineqN_.w;
-    P_[N] = qp.Q[N];
+    auto P = P_[N].template topRows<nx>();
+    P = qp.Q[N];
     if constexpr (dm.ngN > 0) {
       const Mat<dm.ngN, nx> WC = w.template tail<dm.ngN>().asDiagonal() * qp.CN;
-      P_[N].noalias() += qp.CN.transpose() * WC;
+      P.noalias() += qp.CN.transpose() * WC;
     }
-    for (int i = 0; i < dm.nbx; ++i) P_[N](qp.idxbx[N](i), qp.idxbx[N](i)) += w(i);
+    for (int i = 0; i < dm.nbx; ++i) P(qp.idxbx[N](i), qp.idxbx[N](i)) += w(i);
   }
-  Mat<nx, nx> PA;
-  Mat<nx, nu> PB;
-  Mat<nu, nx> Sbar;
-  Mat<nu, nu> Rbar;
+  static_assert(nu + nxp <= nzp, "H_xu is read with nxp rows");
+  Mat<nxp, nz> PBA;  // P_{k+1} [B A]
+  Mat<nzp, nz> H = Mat<nzp, nz>::Zero();
   for (int k = N - 1; k >= 0; --k) {
-    const auto& w = ineq_[k].w;
-    Mat<dm.ng, nx> WC;
-    Mat<dm.ng, nu> WD;
-    if constexpr (dm.ng > 0) {
-      WC.noalias() = w.template tail<dm.ng>().asDiagonal() * qp.C[k];
-      WD.noalias() = w.template tail<dm.ng>().asDiagonal() * qp.D[k];
-    }
-    PA.noalias() = P_[k + 1] * qp.A[k];
-    PB.noalias() = P_[k + 1] * qp.B[k];
-    Rbar = qp.R[k];
-    Rbar.noalias() += qp.B[k].transpose() * PB;
-    if constexpr (dm.ng > 0) Rbar.noalias() += qp.D[k].transpose() * WD;
-    for (int i = 0; i < dm.nbu; ++i) Rbar(qp.idxbu[k](i), qp.idxbu[k](i)) += w(dm.nbx + i);
-    Rbar_[k].compute(Rbar);
-    if (Rbar_[k].info() != Eigen::Success) return false;
-    Sbar = qp.S[k];
-    Sbar.noalias() += qp.B[k].transpose() * PA;
-    if constexpr (dm.ng > 0) Sbar.noalias() += WD.transpose() * qp.C[k];
-    K_[k] = -Rbar_[k].solve(Sbar);
+    kernel::gemm<nxp, nx, nz, nxp, nzp, nxp, false, true, false>(P_[k + 1].data(),
+                                                                 BAt_[k].data(), PBA.data());
+    H.template topRows<nz>() = RSQ_[k];
+    kernel::gemm<nzp, nx, nz, nzp, nxp, nzp, true, false, true>(BAt_[k].data(), PBA.data(),
+                                                                H.data());
+    add_stage_weights(qp, k, H);
+    Lr_[k] = H.template topLeftCorner<nu, nu>();
+    if (!kernel::cholesky_in_place(Lr_[k])) return false;
+    // K' = -H_xu H_uu^{-1}; rows nu .. nu + nxp of H: H_xu, then zero padding
+    Kt_[k] = -H.template block<nxp, nu>(nu, 0);
+    kernel::cholesky_solve_right(Lr_[k], Kt_[k]);
     if (k == 0) break;
-    Mat<nx, nx>& P = P_[k];
-    P = qp.Q[k];
-    P.noalias() += qp.A[k].transpose() * PA;
-    if constexpr (dm.ng > 0) P.noalias() += qp.C[k].transpose() * WC;
-    for (int i = 0; i < dm.nbx; ++i) P(qp.idxbx[k](i), qp.idxbx[k](i)) += w(i);
-    P.noalias() += Sbar.transpose() * K_[k];
-    P = 0.5 * (P + P.transpose()).eval();
+    Mat<nxp, nx>& P = P_[k];
+    P.template topRows<nx>() = H.template block<nx, nx>(nu, nu);
+    kernel::gemm<nxp, nu, nx, nzp, nxp, nxp, true, true, true>(H.data() + nu, Kt_[k].data(),
+                                                               P.data());
+    for (int j = 1; j < nx; ++j)
+      for (int i = 0; i < j; ++i) P(i, j) = P(j, i);
   }
   return true;
 }
@@ -289,24 +336,36 @@ bool RiccatiIpm<dm>::factorise(const OcpQp<dm>& qp) noexcept {
 template <Dims dm>
 void RiccatiIpm<dm>::solve_newton(const OcpQp<dm>& qp) noexcept {
   build_gradients(qp);
-  p_[N] = gx_[N];
+  p_[N] = gN_;
   VecX v;
-  VecU rbar;
+  Vec<nzp> gz;
   for (int k = N - 1; k >= 0; --k) {
-    // value-function gradient at dx_{k+1} = A dx + B du - e: P (-e) + p
-    v = p_[k + 1];
-    v.noalias() -= P_[k + 1] * e_[k];
-    rbar.noalias() = gu_[k] + qp.B[k].transpose() * v;
-    kff_[k] = -Rbar_[k].solve(rbar);
+    // value-function gradient at dx_{k+1} = A dx + B du - e: P (-e) + p (P is symmetric)
+    Vec<nxp> Pe;
+    kernel::gemv<nxp, nx, nxp, false>(P_[k + 1].data(), e_[k].data(), Pe.data());
+    v = p_[k + 1] - Pe.template head<nx>();
+    kernel::gemv<nzp, nx, nzp, false>(BAt_[k].data(), v.data(), gz.data());
+    gz.template head<nz>() += g_[k];
+    const VecU rbar = gz.template head<nu>();
+    kff_[k] = -rbar;
+    kernel::cholesky_solve(Lr_[k], kff_[k]);
     if (k == 0) break;
-    p_[k].noalias() = gx_[k] + qp.A[k].transpose() * v + K_[k].transpose() * rbar;
+    Vec<nxp> Kr;  // K' rbar
+    kernel::gemv<nxp, nu, nxp, false>(Kt_[k].data(), rbar.data(), Kr.data());
+    p_[k] = gz.template segment<nx>(nu) + Kr.template head<nx>();
   }
   dx_[0].setZero();
   for (int k = 0; k < N; ++k) {
-    du_[k].noalias() = K_[k] * dx_[k] + kff_[k];
+    du_[k] = kff_[k];
+    du_[k].noalias() += Kt_[k].template topRows<nx>().transpose().lazyProduct(dx_[k]);
+    VecZ dz;
+    dz << du_[k], dx_[k];
     // e_ is x_{k+1} - A x - B u - b, so the linearised dynamics give dx_{k+1} = A dx + B du - e
-    dx_[k + 1].noalias() = qp.A[k] * dx_[k] + qp.B[k] * du_[k] - e_[k];
-    pi_new_[k].noalias() = P_[k + 1] * dx_[k + 1] + p_[k + 1];
+    dx_[k + 1] = -e_[k];
+    dx_[k + 1].noalias() += BAt_[k].template topRows<nz>().transpose().lazyProduct(dz);
+    Vec<nxp> Pdx;
+    kernel::gemv<nxp, nx, nxp, false>(P_[k + 1].data(), dx_[k + 1].data(), Pdx.data());
+    pi_new_[k] = p_[k + 1] + Pdx.template head<nx>();
   }
   for (int k = 0; k < N; ++k) ineq_[k].recover(stage_rows(qp, k, dx_[k], du_[k]));
   {
@@ -331,13 +390,14 @@ double RiccatiIpm<dm>::complementarity_after(double alpha) const noexcept {
   return s;
 }
 
+// One sum instead of a test per component: a NaN or inf anywhere makes it non-finite (a sum that
+// overflows from finite parts is a step of 1e308, a failure as well).
 template <Dims dm>
 bool RiccatiIpm<dm>::step_finite() const noexcept {
-  bool ok = ineqN_.step_finite();
+  double s = ineqN_.step_sum();
   for (int k = 0; k < N; ++k)
-    ok = ok && ineq_[k].step_finite() && du_[k].allFinite() && dx_[k + 1].allFinite() &&
-         pi_new_[k].allFinite();
-  return ok;
+    s += ineq_[k].step_sum() + du_[k].sum() + dx_[k + 1].sum() + pi_new_[k].sum();
+  return std::isfinite(s);
 }
 
 template <Dims dm>

@@ -228,9 +228,9 @@ struct StageInequalities {
     corrsu = dsu.cwiseProduct(dlamsu);
   }
 
-  bool step_finite() const noexcept {
-    return dtl.allFinite() && dtu.allFinite() && dlaml.allFinite() && dlamu.allFinite() &&
-           dsl.allFinite() && dsu.allFinite() && dlamsl.allFinite() && dlamsu.allFinite();
+  // Sum of every step component: NaN or +-inf as soon as one component is (see step_finite).
+  double step_sum() const noexcept {
+    return (dtl + dtu + dlaml + dlamu).sum() + (dsl + dsu + dlamsl + dlamsu).sum();
   }
 
   void take_step(double a) noexcept {

@@ -1,0 +1,57 @@
+#pragma once
+// Cholesky factorisation and solves for the small (nu x nu) reduced Hessian of a Riccati step,
+// with the size fixed at compile time: Eigen's LLT goes through its run-time triangular-solve
+// kernels, which cost more than the arithmetic at nu = 4.
+#include <Eigen/Core>
+#include <cmath>
+
+namespace ocpgen::qp::kernel {
+
+// In place: the lower triangle of a becomes L with L L' = a (upper triangle not read).
+// Returns false unless every pivot is positive (a not positive definite, or NaN).
+template <int n>
+bool cholesky_in_place(Eigen::Matrix<double, n, n>& a) noexcept {
+  for (int j = 0; j < n; ++j) {
+    double d = a(j, j);
+    for (int k = 0; k < j; ++k) d -= a(j, k) * a(j, k);
+    if (!(d > 0.0)) return false;
+    d = std::sqrt(d);
+    a(j, j) = d;
+    for (int i = j + 1; i < n; ++i) {
+      double s = a(i, j);
+      for (int k = 0; k < j; ++k) s -= a(i, k) * a(j, k);
+      a(i, j) = s / d;
+    }
+  }
+  return true;
+}
+
+// b <- (L L')^{-1} b
+template <int n>
+void cholesky_solve(const Eigen::Matrix<double, n, n>& L, Eigen::Matrix<double, n, 1>& b) noexcept {
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < i; ++j) b(i) -= L(i, j) * b(j);
+    b(i) /= L(i, i);
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    for (int j = i + 1; j < n; ++j) b(i) -= L(j, i) * b(j);
+    b(i) /= L(i, i);
+  }
+}
+
+// X <- X (L L')^{-1} for X with n columns: each column operation is one vector operation over
+// all rows (the rows are the nx right-hand sides of the gain K' = -H_xu (L L')^{-1}).
+template <int n, int rows>
+void cholesky_solve_right(const Eigen::Matrix<double, n, n>& L,
+                          Eigen::Matrix<double, rows, n>& X) noexcept {
+  for (int i = 0; i < n; ++i) {  // Y L' = X
+    for (int j = 0; j < i; ++j) X.col(i) -= L(i, j) * X.col(j);
+    X.col(i) *= 1.0 / L(i, i);
+  }
+  for (int i = n - 1; i >= 0; --i) {  // Z L = Y
+    for (int j = i + 1; j < n; ++j) X.col(i) -= L(j, i) * X.col(j);
+    X.col(i) *= 1.0 / L(i, i);
+  }
+}
+
+}  // namespace ocpgen::qp::kernel
