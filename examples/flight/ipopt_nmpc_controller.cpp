@@ -7,6 +7,8 @@
 #include <ocpgen_reference/solve.hpp>
 #include <optional>
 
+#include "node_parameters.hpp"
+
 namespace flight {
 
 namespace ref = ocpgen::reference;
@@ -39,7 +41,7 @@ ref::Options ipopt_options(double tol) {
 
 struct IpoptNmpcController::Plan {
   // The generated solver only translates NodeData into parameter vectors with its named setters,
-  // exactly as the RTI controller does (rti_controller.hpp), so both controllers see the same data.
+  // through the same function as the RTI controller (node_parameters.hpp): both see the same data.
   std::unique_ptr<::aircraft::Solver> solver = std::make_unique<::aircraft::Solver>();
   std::optional<ref::Solution<Model>> previous;
 
@@ -47,22 +49,7 @@ struct IpoptNmpcController::Plan {
     ::aircraft::Solver& s = *solver;
     ref::Parameters<Model> p(Model::N + 1);
     for (int k = 0; k <= N; ++k) {
-      const NodeData& d = horizon[k];
-      s.set_x_ref(k, d.x_ref);
-      s.set_u_ref(k, d.u_ref);
-      s.set_Q(k, d.Q);
-      s.set_R(k, d.R);
-      s.set_Q_N(k, d.Q_N);
-      if (d.Qbeta) s.set_Qbeta(k, *d.Qbeta);
-      if (d.W_env_l1) s.set_W_env_l1(k, *d.W_env_l1);
-      if (d.W_env_l2) s.set_W_env_l2(k, *d.W_env_l2);
-      if (d.W_obs_l1) s.set_W_obs_l1(k, *d.W_obs_l1);
-      if (d.W_obs_l2) s.set_W_obs_l2(k, *d.W_obs_l2);
-      s.set_du_max(k, d.du_max);
-      s.set_obstacle_center(k, d.obstacle_center);
-      s.set_obstacle_radius(k, d.obstacle_radius);
-      s.set_obstacle_active(k, d.obstacle_active);
-      s.set_wind(k, d.wind);
+      set_node_parameters(s, k, horizon[k]);
       p[k] = s.parameters(k);
     }
     return p;

@@ -28,6 +28,7 @@
 #include <ocpgen/rti.hpp>
 
 #include "controller.hpp"
+#include "node_parameters.hpp"
 
 namespace flight {
 
@@ -180,23 +181,7 @@ class RtiController final : public Controller {
     solver_.options().sqp_max_iterations = saved;
   }
 
-  void set_node(int k, const NodeData& d) {
-    solver_.set_x_ref(k, d.x_ref);
-    solver_.set_u_ref(k, d.u_ref);
-    solver_.set_Q(k, d.Q);
-    solver_.set_R(k, d.R);
-    solver_.set_Q_N(k, d.Q_N);
-    if (d.Qbeta) solver_.set_Qbeta(k, *d.Qbeta);
-    if (d.W_env_l1) solver_.set_W_env_l1(k, *d.W_env_l1);
-    if (d.W_env_l2) solver_.set_W_env_l2(k, *d.W_env_l2);
-    if (d.W_obs_l1) solver_.set_W_obs_l1(k, *d.W_obs_l1);
-    if (d.W_obs_l2) solver_.set_W_obs_l2(k, *d.W_obs_l2);
-    solver_.set_du_max(k, d.du_max);
-    solver_.set_obstacle_center(k, d.obstacle_center);
-    solver_.set_obstacle_radius(k, d.obstacle_radius);
-    solver_.set_obstacle_active(k, d.obstacle_active);
-    solver_.set_wind(k, d.wind);
-  }
+  void set_node(int k, const NodeData& d) { set_node_parameters(solver_, k, d); }
 
   Solver& solver_;
   std::string name_;
