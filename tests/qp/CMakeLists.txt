@@ -6,3 +6,4 @@ ocpgen_add_test(qp_rti_uturn_test SOURCES rti_uturn_qp_test.cpp ipopt_qp.cpp
                 LIBS ocpgen::runtime PkgConfig::IPOPT)
 ocpgen_add_test(qp_no_allocation_test SOURCES no_allocation_test.cpp
                 LIBS ocpgen::runtime ocpgen_allocation_counter)
+ocpgen_add_test(qp_infeasibility_test SOURCES infeasibility_test.cpp LIBS ocpgen::runtime)

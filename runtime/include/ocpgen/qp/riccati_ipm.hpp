@@ -39,6 +39,10 @@ struct IpmOptions {
   bool scale_mu0 = false;
   double fraction_to_boundary = 0.995;
   double infeasibility_dual_bound = 1e10;  // multipliers beyond this: declared infeasible
+  // Primal infeasibility certificate (RiccatiIpm::infeasibility_certified): infeasible once
+  // the multipliers prove that no feasible point lies within this many times the size of the
+  // problem (largest |x0|, |b|, finite bound, iterate entry; at least 1). 0 disables the test.
+  double infeasibility_radius = 1e6;
 };
 
 struct IpmStats {
@@ -63,8 +67,8 @@ class RiccatiIpm {
   // nzp also covers H_xu read with nxp rows from row nu
   static constexpr int nxp = kernel::padded(nx), nzp = kernel::padded(nu + nxp);
 
-  // Solves qp. On success, max_iterations and infeasible-by-divergence `sol` holds the last
-  // iterate; on any other failure the last finite iterate, the warm start or zeros.
+  // Solves qp. On success, max_iterations and infeasible (certificate or divergence) `sol` holds
+  // the last iterate; on any other failure the last finite iterate, the warm start or zeros.
   Status solve(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexcept;
 
   IpmOptions& options() noexcept { return options_; }
@@ -87,6 +91,7 @@ class RiccatiIpm {
   VecC stage_rows(const OcpQp<dm>& qp, int k, const VecX& x, const VecU& u) const noexcept;
   VecCN terminal_rows(const OcpQp<dm>& qp, const VecX& x) const noexcept;
   void evaluate_residuals(const OcpQp<dm>& qp) noexcept;
+  bool infeasibility_certified(const OcpQp<dm>& qp) const noexcept;
   void build_gradients(const OcpQp<dm>& qp) noexcept;
   void add_stage_weights(const OcpQp<dm>& qp, int k, Mat<nzp, nz>& H) const noexcept;
   bool factorise(const OcpQp<dm>& qp) noexcept;
@@ -100,6 +105,8 @@ class RiccatiIpm {
   IpmOptions options_;
   IpmStats stats_;
   double n_ineq_ = 0.0;
+  double data_size_ = 1.0;         // max(1, |x0|, |b|, finite bounds), set by load
+  double ray_residual_ = 0.0;      // l1 norm of J' y in (u, x) at the iterate (evaluate_residuals)
   // stage data stacked in z = [u; x] (copied by load): one product per Riccati step instead of
   // one per block; RSQ = [R S; S' Q], BAt = [B A]' and DCt = [D C]' with rows padded to nzp
   std::array<Mat<nz, nz>, N> RSQ_;

@@ -121,6 +121,9 @@ bool RiccatiIpm<dm>::load(const OcpQp<dm>& qp) noexcept {
                consistent;
   n_ineq_ = ineqN_.count();
   for (int k = 0; k < N; ++k) n_ineq_ += ineq_[k].count();
+  data_size_ = std::max({1.0, qp.x0.cwiseAbs().maxCoeff(), ineqN_.bound_max()});
+  for (int k = 0; k < N; ++k)
+    data_size_ = std::max({data_size_, qp.b[k].cwiseAbs().maxCoeff(), ineq_[k].bound_max()});
   return consistent;
 }
 
@@ -199,7 +202,7 @@ void RiccatiIpm<dm>::start(const OcpQp<dm>& qp, const OcpQpSolution<dm>& sol) no
 
 template <Dims dm>
 void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
-  double stat = 0.0, eq = 0.0, ineq = 0.0, comp = 0.0;
+  double stat = 0.0, eq = 0.0, ineq = 0.0, comp = 0.0, ray_residual = 0.0;
   for (int k = 0; k < N; ++k) {
     VecZ z;
     z << u_[k], x_[k];
@@ -219,13 +222,17 @@ void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
     kernel::gemv<nzp, nx, nzp, false>(BAt_[k].data(), pi_[k].data(), r.data());
     if constexpr (dm.ng > 0)
       kernel::gemv<nzp, dm.ng, nzp, true>(DCt_[k].data(), dual.data() + dm.nbx + dm.nbu, r.data());
-    r.template head<nz>() += f0_[k];
     for (int i = 0; i < dm.nbu; ++i) r(qp.idxbu[k](i)) += dual(dm.nbx + i);
+    if (k > 0) {
+      r.template segment<nx>(nu) -= pi_[k - 1];
+      for (int i = 0; i < dm.nbx; ++i) r(nu + qp.idxbx[k](i)) += dual(i);
+    }
+    // the multiplier part J' y alone, before the cost gradient: see infeasibility_certified
+    ray_residual += r.template head<nu>().cwiseAbs().sum();
+    if (k > 0) ray_residual += r.template segment<nx>(nu).cwiseAbs().sum();
+    r.template head<nz>() += f0_[k];
     stat = std::max(stat, r.template head<nu>().cwiseAbs().maxCoeff());
-    if (k == 0) continue;
-    r.template segment<nx>(nu) -= pi_[k - 1];
-    for (int i = 0; i < dm.nbx; ++i) r(nu + qp.idxbx[k](i)) += dual(i);
-    stat = std::max(stat, r.template segment<nx>(nu).cwiseAbs().maxCoeff());
+    if (k > 0) stat = std::max(stat, r.template segment<nx>(nu).cwiseAbs().maxCoeff());
   }
   ineqN_.residuals(terminal_rows(qp, x_[N]));
   ineq = std::max(ineq, ineqN_.primal_residual_max());
@@ -235,9 +242,11 @@ void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
     const VecCN dual = ineqN_.lamu - ineqN_.laml;
     f0N_.noalias() = qp.Q[N] * x_[N];
     f0N_ += qp.q[N];
-    VecX rx = f0N_ - pi_[N - 1];
+    VecX rx = -pi_[N - 1];
     if constexpr (dm.ngN > 0) rx.noalias() += qp.CN.transpose() * dual.template tail<dm.ngN>();
     for (int i = 0; i < dm.nbx; ++i) rx(qp.idxbx[N](i)) += dual(i);
+    ray_residual += rx.cwiseAbs().sum();
+    rx += f0N_;
     stat = std::max(stat, rx.cwiseAbs().maxCoeff());
   }
   double comp_sum = ineqN_.complementarity_sum();
@@ -245,12 +254,44 @@ void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
   // Ipopt's dual scaling s_d = max(100, mean |multiplier|) / 100 (Waechter & Biegler 2006, eq. 5)
   double dual_sum = ineqN_.dual_sum();
   for (int k = 0; k < N; ++k) dual_sum += pi_[k].cwiseAbs().sum() + ineq_[k].dual_sum();
+  ray_residual_ = ray_residual;
   stats_.res_stat = stat;
   stats_.stat_scale = std::max(1.0, dual_sum / (N * nx + n_ineq_) / 100.0);
   stats_.res_eq = eq;
   stats_.res_ineq = ineq;
   stats_.res_comp = comp;
   stats_.mu = n_ineq_ > 0.0 ? comp_sum / n_ineq_ : 0.0;
+}
+
+// Primal infeasibility certificate (Farkas' lemma; the test of Wright 1997, ch. 9, and of OSQP,
+// Stellato et al. 2020, sec. 3.4, applied to the multiplier iterate instead of its difference).
+// For multipliers y = (pi, lam_l, lam_u, lam_sl, lam_su) with lam >= 0, the constraint part of the
+// Lagrangian (ocp_qp.hpp) is affine in the free variables z = (u, x_1..N, sl, su):
+//   L_y(z) = r'z + ray,  r = J'y (the stationarity residual without the cost gradient),
+//   ray = sum_k pi_k'b_k + pi_0'A_0 x0 + (lam_u - lam_l)'C_0 x0 + sum lam_l'lb - lam_u'ub,
+// and L_y(z) <= 0 at every feasible z. Hence no feasible z has |z|_inf < ray / |r|_1: with the
+// radius beyond infeasibility_radius times the problem size the QP is declared infeasible. On an
+// infeasible QP the interior-point multipliers grow along such a ray while |r| stays of the size
+// of the cost gradient, so the radius grows with them. Soft rows enter r through their slacks
+// (slack_ray_residual) and can never make the test fire.
+template <Dims dm>
+bool RiccatiIpm<dm>::infeasibility_certified(const OcpQp<dm>& qp) const noexcept {
+  if (!(options_.infeasibility_radius > 0.0)) return false;
+  double ray = ineqN_.ray_value() + pi_[0].dot(qp.A[0] * qp.x0);
+  double residual = ray_residual_ + ineqN_.slack_ray_residual();
+  double size = std::max({data_size_, x_[N].cwiseAbs().maxCoeff(), ineqN_.slack_max()});
+  if constexpr (dm.ng > 0) {
+    const auto& in = ineq_[0];
+    const VecC dual = in.mu.cwiseProduct(in.lamu) - in.ml.cwiseProduct(in.laml);
+    ray += dual.template tail<dm.ng>().dot(qp.C[0] * qp.x0);
+  }
+  for (int k = 0; k < N; ++k) {
+    ray += pi_[k].dot(qp.b[k]) + ineq_[k].ray_value();
+    residual += ineq_[k].slack_ray_residual();
+    size = std::max({size, x_[k].cwiseAbs().maxCoeff(), u_[k].cwiseAbs().maxCoeff(),
+                     ineq_[k].slack_max()});
+  }
+  return ray > 0.0 && ray > options_.infeasibility_radius * size * residual;
 }
 
 // Cost gradient (f0, from evaluate_residuals) plus J' gamma (gamma from the latest linearise),
@@ -469,6 +510,10 @@ Status RiccatiIpm<dm>::solve(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexce
     if (stats_.res_stat <= options_.tol_stat * stats_.stat_scale && stats_.res_eq <= options_.tol_eq &&
         stats_.res_ineq <= options_.tol_ineq && stats_.res_comp <= options_.tol_comp) {
       status = Status::success;
+      break;
+    }
+    if (infeasibility_certified(qp)) {
+      status = Status::infeasible;
       break;
     }
     if (it >= options_.max_iterations) break;

@@ -150,6 +150,27 @@ struct StageInequalities {
     return ml.dot(laml) + mu.dot(lamu) + msl.dot(lamsl) + msu.dot(lamsu);
   }
 
+  // Terms of the primal infeasibility certificate (see RiccatiIpm::infeasibility_certified) for
+  // the multipliers as they stand: lam_l' lb - lam_u' ub, the constant part of the Lagrangian ...
+  double ray_value() const noexcept {
+    return ml.dot(laml.cwiseProduct(lb)) - mu.dot(lamu.cwiseProduct(ub));
+  }
+  // ... and the l1 norm of its gradient in the soft slacks: -(lam_l[row] + lam_sl) for sl (and the
+  // same for su). Both multipliers are >= 0, so soft rows can only spoil a certificate, never make
+  // one: a softened row is always satisfiable.
+  double slack_ray_residual() const noexcept {
+    double r = 0.0;
+    for (int j = 0; j < ns; ++j)
+      r += msl(j) * std::abs(laml(row(j)) + lamsl(j)) + msu(j) * std::abs(lamu(row(j)) + lamsu(j));
+    return r;
+  }
+  double bound_max() const noexcept {
+    return std::max(max_abs(ml.cwiseProduct(lb)), max_abs(mu.cwiseProduct(ub)));
+  }
+  double slack_max() const noexcept {
+    return std::max(max_abs(reported_sl()), max_abs(reported_su()));
+  }
+
   // Builds w and gamma for target complementarity sigma_mu; with `corrector`, adds Mehrotra's
   // second-order term (Mehrotra 1992; Nocedal & Wright eq. 14.35).
   // The predictor never reads the second-order term (0 * a stale inf would be NaN).
