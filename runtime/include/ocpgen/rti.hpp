@@ -89,6 +89,10 @@ class RtiSolver {
   double infeasibility_at_linearisation() const noexcept;
   double soft_penalty_at_linearisation() const noexcept;
   double max_multiplier() const noexcept;
+  qp::IpmOptions tightened(const qp::IpmOptions& user) const noexcept;
+  Status solve_sqp_qp(const State& x0, const qp::IpmOptions& tight, const qp::IpmOptions& user) noexcept;
+  void set_trial(double alpha) noexcept;
+  bool shift_qp_by_second_order_error() noexcept;
 
   RtiOptions options_;
   RtiStats stats_;

@@ -88,71 +88,9 @@ Status RtiSolver<M>::sqp(const State& x0) noexcept {
   // A QP that fails at the tight tolerances is solved again at the user's (measured: the aircraft
   // U-turn's QPs stop with numerical_failure at 1e-10).
   const qp::IpmOptions qp_options_saved = ipm_.options();
-  qp::IpmOptions qp_options_tight = qp_options_saved;
-  {
-    const double t = options_.sqp_qp_tolerance_ratio * options_.sqp_tolerance;
-    qp::IpmOptions& o = qp_options_tight;
-    o.tol_stat = std::min(o.tol_stat, t);
-    o.tol_eq = std::min(o.tol_eq, t);
-    o.tol_ineq = std::min(o.tol_ineq, t);
-    o.tol_comp = std::min(o.tol_comp, t);
-  }
-  const auto solve_sqp_qp = [&]() {
-    ipm_.options() = qp_options_tight;
-    Status qs = solve_qp(x0);
-    if (!qp_usable(qs)) {
-      ipm_.options() = qp_options_saved;
-      qs = solve_qp(x0);
-    }
-    return qs;
-  };
+  const qp::IpmOptions qp_options_tight = tightened(qp_options_saved);
   double penalty = 0.0;
   Status s = Status::success;
-  // The trial point: the iterate plus alpha times the QP step.
-  const auto set_trial = [this](double alpha) {
-    for (int k = 0; k <= N; ++k) {
-      for (int i = 0; i < nx; ++i) x_trial_[k][i] = x_[k][i] + alpha * qp_solution_.x[k](i);
-    }
-    for (int k = 0; k < N; ++k) {
-      for (int i = 0; i < nu; ++i) u_trial_[k][i] = u_[k][i] + alpha * qp_solution_.u[k](i);
-    }
-  };
-  // The QP's nonlinear rows shifted by their second-order error at the trial point (the full
-  // step): b_k += c_k(w + d) - (b_k + A_k dx_k + B_k du_k - dx_{k+1}), and the path rows' bounds
-  // by h(w + d) - (h(w) + C dx + D du). The next preparation() rebuilds the QP.
-  const auto correct_qp = [this]() -> bool {
-    State x_end;
-    qp::Vec<nh> h;
-    qp::Mat<nh, nx> Jhx;
-    qp::Mat<nh, nu> Jhu;
-    for (int k = 0; k < N; ++k) {
-      const double* x = x_trial_[k].data();
-      const double* u = u_trial_[k].data();
-      const double* p = p_[k].data();
-      if (integrator_.integrate(warm_[k], x, u, p, x_end.data(), nullptr, nullptr) != Status::success)
-        return false;
-      const qp::Vec<nx> linear = qp_.b[k] + qp_.A[k] * qp_solution_.x[k] + qp_.B[k] * qp_solution_.u[k] -
-                                 qp_solution_.x[k + 1];
-      for (int i = 0; i < nx; ++i) qp_.b[k](i) += x_end[i] - x_trial_[k + 1][i] - linear(i);
-      M::stage_constraint(x, u, p, h.data(), Jhx.data(), Jhu.data());
-      const qp::Vec<nh> moved = qp_.C[k] * qp_solution_.x[k] + qp_.D[k] * qp_solution_.u[k];
-      for (int i = 0; i < nh; ++i) {
-        const double shift = h(i) - h_[k][i] - moved(i);
-        qp_.lg[k](i) -= shift;
-        qp_.ug[k](i) -= shift;
-      }
-    }
-    qp::Vec<nhN> hN;
-    qp::Mat<nhN, nx> JhN;
-    M::terminal_constraint(x_trial_[N].data(), p_[N].data(), hN.data(), JhN.data());
-    const qp::Vec<nhN> movedN = qp_.CN * qp_solution_.x[N];
-    for (int i = 0; i < nhN; ++i) {
-      const double shift = hN(i) - hN_[i] - movedN(i);
-      qp_.lgN(i) -= shift;
-      qp_.ugN(i) -= shift;
-    }
-    return true;
-  };
   for (;;) {
     s = preparation();
     if (s != Status::success) break;
@@ -166,7 +104,7 @@ Status RtiSolver<M>::sqp(const State& x0) noexcept {
       s = Status::deadline;
       break;
     }
-    s = solve_sqp_qp();
+    s = solve_sqp_qp(x0, qp_options_tight, qp_options_saved);
     if (!qp_usable(s)) break;
     penalty = std::max(penalty, 1.1 * max_multiplier() + 1e-8);
     const double model = rti_detail::model_at_step(qp_, qp_solution_);
@@ -189,7 +127,7 @@ Status RtiSolver<M>::sqp(const State& x0) noexcept {
     bool accepted = ok && (sufficient(1.0, phi) || (-predicted <= resolution && phi <= phi0 + resolution));
     if (!accepted && options_.second_order_correction) {
       duals_ = qp_solution_;  // d, kept while the corrected QP is solved (duals_ is rewritten below)
-      if (correct_qp() && qp_usable(solve_sqp_qp())) {
+      if (shift_qp_by_second_order_error() && qp_usable(solve_sqp_qp(x0, qp_options_tight, qp_options_saved))) {
         set_trial(1.0);
         ok = true;
         phi = merit(x0, penalty, ok);
@@ -218,6 +156,82 @@ Status RtiSolver<M>::sqp(const State& x0) noexcept {
   ipm_.options() = qp_options_saved;
   stats_.sqp_time = elapsed_since(start);
   return finish(s);
+}
+
+// sqp()'s QP tolerances: RtiOptions::sqp_qp_tolerance_ratio times the KKT target, or the user's
+// where those are tighter.
+template <OcpModel M>
+qp::IpmOptions RtiSolver<M>::tightened(const qp::IpmOptions& user) const noexcept {
+  const double t = options_.sqp_qp_tolerance_ratio * options_.sqp_tolerance;
+  qp::IpmOptions o = user;
+  o.tol_stat = std::min(o.tol_stat, t);
+  o.tol_eq = std::min(o.tol_eq, t);
+  o.tol_ineq = std::min(o.tol_ineq, t);
+  o.tol_comp = std::min(o.tol_comp, t);
+  return o;
+}
+
+// The QP at the tight tolerances, again at the user's if that fails (sqp()).
+template <OcpModel M>
+Status RtiSolver<M>::solve_sqp_qp(const State& x0, const qp::IpmOptions& tight,
+                                  const qp::IpmOptions& user) noexcept {
+  ipm_.options() = tight;
+  Status s = solve_qp(x0);
+  if (!qp_usable(s)) {
+    ipm_.options() = user;
+    s = solve_qp(x0);
+  }
+  return s;
+}
+
+// The trial point: the iterate plus alpha times the QP step.
+template <OcpModel M>
+void RtiSolver<M>::set_trial(double alpha) noexcept {
+  for (int k = 0; k <= N; ++k) {
+    for (int i = 0; i < nx; ++i) x_trial_[k][i] = x_[k][i] + alpha * qp_solution_.x[k](i);
+  }
+  for (int k = 0; k < N; ++k) {
+    for (int i = 0; i < nu; ++i) u_trial_[k][i] = u_[k][i] + alpha * qp_solution_.u[k](i);
+  }
+}
+
+// The QP's nonlinear rows shifted by their second-order error at the trial point (the full
+// step): b_k += c_k(w + d) - (b_k + A_k dx_k + B_k du_k - dx_{k+1}), and the path rows' bounds
+// by h(w + d) - (h(w) + C dx + D du). The next preparation() rebuilds the QP. False if an
+// integration fails.
+template <OcpModel M>
+bool RtiSolver<M>::shift_qp_by_second_order_error() noexcept {
+  State x_end;
+  qp::Vec<nh> h;
+  qp::Mat<nh, nx> Jhx;
+  qp::Mat<nh, nu> Jhu;
+  for (int k = 0; k < N; ++k) {
+    const double* x = x_trial_[k].data();
+    const double* u = u_trial_[k].data();
+    const double* p = p_[k].data();
+    if (integrator_.integrate(warm_[k], x, u, p, x_end.data(), nullptr, nullptr) != Status::success)
+      return false;
+    const qp::Vec<nx> linear = qp_.b[k] + qp_.A[k] * qp_solution_.x[k] + qp_.B[k] * qp_solution_.u[k] -
+                               qp_solution_.x[k + 1];
+    for (int i = 0; i < nx; ++i) qp_.b[k](i) += x_end[i] - x_trial_[k + 1][i] - linear(i);
+    M::stage_constraint(x, u, p, h.data(), Jhx.data(), Jhu.data());
+    const qp::Vec<nh> moved = qp_.C[k] * qp_solution_.x[k] + qp_.D[k] * qp_solution_.u[k];
+    for (int i = 0; i < nh; ++i) {
+      const double shift = h(i) - h_[k][i] - moved(i);
+      qp_.lg[k](i) -= shift;
+      qp_.ug[k](i) -= shift;
+    }
+  }
+  qp::Vec<nhN> hN;
+  qp::Mat<nhN, nx> JhN;
+  M::terminal_constraint(x_trial_[N].data(), p_[N].data(), hN.data(), JhN.data());
+  const qp::Vec<nhN> movedN = qp_.CN * qp_solution_.x[N];
+  for (int i = 0; i < nhN; ++i) {
+    const double shift = hN(i) - hN_[i] - movedN(i);
+    qp_.lgN(i) -= shift;
+    qp_.ugN(i) -= shift;
+  }
+  return true;
 }
 
 // The merit function at (x_trial_, u_trial_); ok = false if an integration failed.
