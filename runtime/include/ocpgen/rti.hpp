@@ -80,7 +80,8 @@ class RtiSolver {
   Status solve_qp(const State& x0) noexcept;
   bool qp_usable(Status s) const noexcept;
   bool step_finite() const noexcept;
-  void take_step(double alpha) noexcept;
+  // x = iterate + alpha * QP step (x may be the iterate itself: entry by entry)
+  void point_along_step(double alpha, std::array<State, N + 1>& x, std::array<Control, N>& u) const noexcept;
   double elapsed_since(double start) const noexcept;
   double now() const noexcept { return options_.clock != nullptr ? options_.clock() : 0.0; }
   Status finish(Status s) noexcept;
@@ -91,7 +92,6 @@ class RtiSolver {
   double max_multiplier() const noexcept;
   qp::IpmOptions tightened(const qp::IpmOptions& user) const noexcept;
   Status solve_sqp_qp(const State& x0, const qp::IpmOptions& tight, const qp::IpmOptions& user) noexcept;
-  void set_trial(double alpha) noexcept;
   bool shift_qp_by_second_order_error() noexcept;
 
   RtiOptions options_;

@@ -121,14 +121,14 @@ Status RtiSolver<M>::sqp(const State& x0) noexcept {
       return phi <= phi0 + options_.armijo * alpha * std::min(predicted, 0.0);
     };
     double alpha = 1.0;
-    set_trial(1.0);
+    point_along_step(1.0, x_trial_, u_trial_);
     ok = true;
     double phi = merit(x0, penalty, ok);
     bool accepted = ok && (sufficient(1.0, phi) || (-predicted <= resolution && phi <= phi0 + resolution));
     if (!accepted && options_.second_order_correction) {
       duals_ = qp_solution_;  // d, kept while the corrected QP is solved (duals_ is rewritten below)
       if (shift_qp_by_second_order_error() && qp_usable(solve_sqp_qp(x0, qp_options_tight, qp_options_saved))) {
-        set_trial(1.0);
+        point_along_step(1.0, x_trial_, u_trial_);
         ok = true;
         phi = merit(x0, penalty, ok);
         accepted = ok && sufficient(1.0, phi);
@@ -141,12 +141,12 @@ Status RtiSolver<M>::sqp(const State& x0) noexcept {
     }
     while (!accepted && alpha * 0.5 >= options_.min_step) {
       alpha *= 0.5;
-      set_trial(alpha);
+      point_along_step(alpha, x_trial_, u_trial_);
       ok = true;
       phi = merit(x0, penalty, ok);
       accepted = ok && sufficient(alpha, phi);
     }
-    if (!accepted) set_trial(alpha);
+    if (!accepted) point_along_step(alpha, x_trial_, u_trial_);
     x_ = x_trial_;
     u_ = u_trial_;
     duals_ = qp_solution_;
@@ -182,17 +182,6 @@ Status RtiSolver<M>::solve_sqp_qp(const State& x0, const qp::IpmOptions& tight,
     s = solve_qp(x0);
   }
   return s;
-}
-
-// The trial point: the iterate plus alpha times the QP step.
-template <OcpModel M>
-void RtiSolver<M>::set_trial(double alpha) noexcept {
-  for (int k = 0; k <= N; ++k) {
-    for (int i = 0; i < nx; ++i) x_trial_[k][i] = x_[k][i] + alpha * qp_solution_.x[k](i);
-  }
-  for (int k = 0; k < N; ++k) {
-    for (int i = 0; i < nu; ++i) u_trial_[k][i] = u_[k][i] + alpha * qp_solution_.u[k](i);
-  }
 }
 
 // The QP's nonlinear rows shifted by their second-order error at the trial point (the full

@@ -139,7 +139,7 @@ Status RtiSolver<M>::feedback(const State& x0, Control& u0) noexcept {
   if (s == Status::success && !prepared_) s = preparation();
   if (s == Status::success) s = solve_qp(x0);
   if (qp_usable(s)) {
-    take_step(1.0);
+    point_along_step(1.0, x_, u_);
     x_[0] = x0;
     duals_ = qp_solution_;
     prepared_ = false;  // the QP belongs to the previous iterate now
@@ -209,12 +209,13 @@ bool RtiSolver<M>::step_finite() const noexcept {
 }
 
 template <OcpModel M>
-void RtiSolver<M>::take_step(double alpha) noexcept {
+void RtiSolver<M>::point_along_step(double alpha, std::array<State, N + 1>& x,
+                                    std::array<Control, N>& u) const noexcept {
   for (int k = 0; k <= N; ++k) {
-    for (int i = 0; i < nx; ++i) x_[k][i] += alpha * qp_solution_.x[k](i);
+    for (int i = 0; i < nx; ++i) x[k][i] = x_[k][i] + alpha * qp_solution_.x[k](i);
   }
   for (int k = 0; k < N; ++k) {
-    for (int i = 0; i < nu; ++i) u_[k][i] += alpha * qp_solution_.u[k](i);
+    for (int i = 0; i < nu; ++i) u[k][i] = u_[k][i] + alpha * qp_solution_.u[k](i);
   }
 }
 
