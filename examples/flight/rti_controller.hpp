@@ -24,6 +24,7 @@
 #include <string>
 #include <utility>
 
+#include <Eigen/Core>
 #include <ocpgen/integrators/integrator.hpp>
 #include <ocpgen/rti.hpp>
 
@@ -135,15 +136,14 @@ class RtiController final : public Controller {
       for (int j = 0; j < max_obstacles; ++j) {
         if (d.obstacle_active[j] < 0.5) continue;
         const double R = (1.0 + aircraft::eps_obstacle) * d.obstacle_radius[j];
-        const Vec3 c = centre(d, j);
-        const Vec3 r = minus(position(xk), c);
-        if (norm(r) >= R) continue;
-        const Vec3 along = unit(block(xk, idx::v));
-        const double a = std::clamp(dot(r, along), -R, R);
-        Vec3 side = minus(r, scaled(along, a));
-        if (norm(side) < R / 5.0) side = tie_break_side(d, j, xk, along);
-        const Vec3 on_axis = plus(c, scaled(along, a));
-        const Vec3 p = plus(on_axis, scaled(unit(side), std::sqrt(R * R - a * a)));
+        const Eigen::Vector3d c = centre(d, j);
+        const Eigen::Vector3d r = block(xk, idx::p) - c;
+        if (r.norm() >= R) continue;
+        const Eigen::Vector3d along = unit(block(xk, idx::v));
+        const double a = std::clamp(r.dot(along), -R, R);
+        Eigen::Vector3d side = r - a * along;
+        if (side.norm() < R / 5.0) side = tie_break_side(d, j, xk, along);
+        const Eigen::Vector3d p = c + a * along + std::sqrt(R * R - a * a) * unit(side);
         for (int i = 0; i < 3; ++i) xk[idx::p + i] = p[i];
         moved = true;
       }
@@ -151,32 +151,24 @@ class RtiController final : public Controller {
     }
   }
 
-  static Vec3 tie_break_side(const NodeData& d, int j, const State& xk, const Vec3& along) {
-    Vec3 away{};
+  static Eigen::Vector3d tie_break_side(const NodeData& d, int j, const State& xk,
+                                        const Eigen::Vector3d& along) {
+    Eigen::Vector3d away = Eigen::Vector3d::Zero();
     for (int i = 0; i < max_obstacles; ++i)
-      if (i != j && d.obstacle_active[i] >= 0.5)
-        away = plus(away, minus(centre(d, j), centre(d, i)));
-    Vec3 side = minus(away, scaled(along, dot(away, along)));
-    if (norm(side) > 1e-6) return side;
-    const Vec3 left = block(xk, idx::e2);
-    return minus(left, scaled(along, dot(left, along)));
+      if (i != j && d.obstacle_active[i] >= 0.5) away += centre(d, j) - centre(d, i);
+    const Eigen::Vector3d side = away - away.dot(along) * along;
+    if (side.norm() > 1e-6) return side;
+    const Eigen::Vector3d left = block(xk, idx::e2);
+    return left - left.dot(along) * along;
   }
 
-  static Vec3 centre(const NodeData& d, int j) {
-    return {d.obstacle_center[3 * j], d.obstacle_center[3 * j + 1], d.obstacle_center[3 * j + 2]};
+  static Eigen::Vector3d centre(const NodeData& d, int j) {
+    return Eigen::Vector3d::Map(&d.obstacle_center[3 * j]);
   }
-  static Vec3 block(const State& x, int i) { return {x[i], x[i + 1], x[i + 2]}; }
-  static Vec3 position(const State& x) { return block(x, idx::p); }
-  static Vec3 plus(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-  static Vec3 minus(const Vec3& a, const Vec3& b) { return plus(a, scaled(b, -1.0)); }
-  static Vec3 scaled(const Vec3& a, double s) { return {s * a[0], s * a[1], s * a[2]}; }
-  static double dot(const Vec3& a, const Vec3& b) {
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-  }
-  static double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
-  static Vec3 unit(const Vec3& a) {
-    const double n = norm(a);
-    return n > 0.0 ? scaled(a, 1.0 / n) : Vec3{1.0, 0.0, 0.0};
+  static Eigen::Vector3d block(const State& x, int i) { return Eigen::Vector3d::Map(&x[i]); }
+  static Eigen::Vector3d unit(const Eigen::Vector3d& a) {
+    const double n = a.norm();
+    return n > 0.0 ? Eigen::Vector3d(a * (1.0 / n)) : Eigen::Vector3d::UnitX();
   }
 
   void run_sqp(const State& x, int iterations) {
