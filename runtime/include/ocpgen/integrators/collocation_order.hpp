@@ -10,6 +10,7 @@
 // keep their order. Partial pivoting still chooses the pivots, so any order is correct.
 #include <array>
 
+#include "ocpgen/integrators/stage_jacobian.hpp"
 #include "ocpgen/model.hpp"
 
 namespace ocpgen {
@@ -17,10 +18,7 @@ namespace ocpgen {
 template <OcpModel M>
 constexpr std::array<int, M::nx> fx_degrees() noexcept {
   std::array<int, M::nx> degree{};
-  if constexpr (requires {
-                  M::ode_jacobian_x_col_start[0];
-                  M::ode_jacobian_x_row[0];
-                }) {
+  if constexpr (HasOdeJacobianPattern<M>) {
     for (int c = 0; c < M::nx; ++c) {
       for (int k = M::ode_jacobian_x_col_start[c]; k < M::ode_jacobian_x_col_start[c + 1]; ++k) {
         ++degree[M::ode_jacobian_x_row[k]];
