@@ -30,15 +30,20 @@ const flight::CheckResult* find_check(const flight::ScenarioSummary& s, const st
   return nullptr;
 }
 
+// Every check of the scenario file passed, no divergence, every solver status zero.
+void expect_every_check_passes(const flight::ScenarioSummary& s) {
+  EXPECT_FALSE(s.diverged);
+  for (const auto& c : s.checks) EXPECT_TRUE(c.passed) << c.check << ": " << c.value;
+  EXPECT_EQ(s.nonzero_status, 0);
+}
+
 // Heading reversed and within 10 m of the final straight, envelope within the physical limits
 // + 2 %, every status zero: the scenario file's checks.
 TEST(AircraftScenarios, UturnCompletes) {
   const auto s = fly("uturn");
-  EXPECT_FALSE(s.diverged);
-  for (const auto& c : s.checks) EXPECT_TRUE(c.passed) << c.check << ": " << c.value;
+  expect_every_check_passes(s);
   ASSERT_NE(find_check(s, "final-distance"), nullptr);
   EXPECT_LE(find_check(s, "final-distance")->value, 10.0);
-  EXPECT_EQ(s.nonzero_status, 0);
 }
 
 // Wings level within 15 s of the failure, altitude loss under 60 m, aileron rate within its
@@ -68,11 +73,9 @@ TEST(AircraftScenarios, ObstaclesClearsBallTwo) {
 // with its envelope slack weight (1e4: at the model's 100 the 5.6 g pull-up is paid in slack).
 TEST(AircraftScenarios, FlipCompletesWithinTheEnvelope) {
   const auto s = fly("flip");
-  EXPECT_FALSE(s.diverged);
-  for (const auto& c : s.checks) EXPECT_TRUE(c.passed) << c.check << ": " << c.value;
+  expect_every_check_passes(s);
   ASSERT_NE(find_check(s, "envelope-within"), nullptr);
   EXPECT_LE(find_check(s, "envelope-within")->value, 1.02);
-  EXPECT_EQ(s.nonzero_status, 0);
 }
 
 // Known gap (docs/scenarios.md, "Ball 1 is out of reach"): the plant itself cannot get further
