@@ -60,6 +60,37 @@ class FunctionBuilder {
     return out;
   }
 
+  // A new input vector of n weights named `name`: the c of the weighted Hessians.
+  CppInput weights(const std::string& name, std::size_t n) const {
+    CppInput in{name, {}};
+    for (std::size_t i = 0; i < n; ++i) in.symbols.push_back(p_.graph->variable(fmt::format("{}[{}]", name, i)));
+    return in;
+  }
+
+  // H = d2(c' rows)/dz2 with z = [x; u] (or x alone), dense: the second derivatives the SQP's
+  // constraint curvature and the reference's exact Hessian of the Lagrangian take.
+  CppOutput weighted_hessian(const std::vector<Expr>& rows, const CppInput& c, bool with_u) const {
+    std::vector<Expr> z = p_.x;
+    if (with_u) z.insert(z.end(), p_.u.begin(), p_.u.end());
+    const int n = static_cast<int>(z.size());
+    // The lower triangle mirrored: exactly symmetric (the two triangles of the Jacobian of the
+    // gradient are built along different paths and differ by rounding), half the code.
+    Matrix H = ad::hessian(rows, c.symbols, z).to_dense();
+    for (int j = 1; j < n; ++j)
+      for (int i = 0; i < j; ++i) H(i, j) = H(j, i);
+    return dense_output("H", H, fmt::format("{} x {}, column-major, symmetric", n, n));
+  }
+
+  // One weighted-Hessian function: name(x, [u,] p, c, H).
+  std::string emit_hessian(const std::string& name, const std::string& what, const std::vector<Expr>& rows, bool with_u) const {
+    const CppInput c = weights("c", rows.size());
+    std::vector<CppInput> in = {x()};
+    if (with_u) in.push_back(u());
+    in.push_back(p());
+    in.push_back(c);
+    return emit(name, fmt::format("H = d2(c' {})/d{}2", what, with_u ? "[x; u]" : "x"), std::move(in), {weighted_hessian(rows, c, with_u)});
+  }
+
  private:
   const ocp::Problem& p_;
 };
@@ -135,6 +166,11 @@ std::vector<GeneratedFile> emit_model(const ocp::Problem& problem) {
   bodies.push_back(b.emit("terminal_constraint", "terminal path constraints and their Jacobian", {b.x(), b.p()},
                           b.with_jacobians("h", tc.h, false, "hN, nhN")));
   bodies.push_back(b.emit("terminal_constraint_bounds", "bounds of the terminal constraints", {b.p()}, {{"lh", tc.lower, ""}, {"uh", tc.upper, ""}}));
+  bodies.push_back(b.emit_hessian("ode_hessian", "f", problem.ode, true));
+  bodies.push_back(b.emit_hessian("stage_residual_hessian", "r", problem.stage_cost.residual, true));
+  bodies.push_back(b.emit_hessian("stage_constraint_hessian", "h", sc.h, true));
+  bodies.push_back(b.emit_hessian("terminal_residual_hessian", "rN", problem.terminal_cost.residual, false));
+  bodies.push_back(b.emit_hessian("terminal_constraint_hessian", "hN", tc.h, false));
   std::vector<Expr> lbx, ubx, lbu, ubu;
   std::vector<int> idxbx, idxbu;
   for (const ocp::Bound& bd : problem.state_bounds) { idxbx.push_back(bd.index); lbx.push_back(bd.lower); ubx.push_back(bd.upper); }

@@ -2,7 +2,9 @@
 // problem's expressions say.
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <ocpgen/model.hpp>
+#include <vector>
 
 #include "aircraft_test_model.hpp"
 #include "expr/evaluator.hpp"
@@ -13,6 +15,7 @@ namespace {
 
 using M = aircraft_test::Model;
 static_assert(ocpgen::OcpModel<M>);
+static_assert(ocpgen::HasSecondDerivatives<M>);
 static_assert(M::nx == 22 && M::nu == 4 && M::np == 4 && M::ny == 26 && M::nyN == 22);
 static_assert(M::nh == 2 && M::nsh == 1 && M::idxsh[0] == 0 && M::nbx == 3 && M::nbu == 4);
 static_assert(M::dt == 0.5 && M::integrator == ocpgen::IntegratorKind::radau_iia);
@@ -87,6 +90,79 @@ TEST(EmittedModel, ResidualJacobiansAreTheIdentityForStateAndControlResiduals) {
   M::stage_constraint(x.data(), u.data(), p.data(), h.data(), Hx.data(), Hu.data());
   EXPECT_NEAR(h[0], 50.0, 1e-12);
   EXPECT_NEAR(Hx[static_cast<std::size_t>(3 * M::nh)], 1.0, 1e-12);  // d|v|/dv_x at v = (50, 0, 0)
+}
+
+// The emitted weighted Hessian H = d2(c'g)/dz2 against central differences of the emitted
+// gradient J(z)' c: equal to the differences' O(h^2) error, and symmetric.
+using Gradient = std::function<std::vector<double>(const std::vector<double>& z)>;
+void expect_hessian_is_the_gradients_derivative(const std::vector<double>& H, const Gradient& gradient,
+                                                const std::vector<double>& z, const char* what) {
+  const std::size_t n = z.size();
+  ASSERT_EQ(H.size(), n * n);
+  double largest = 0.0;
+  for (double v : H) largest = std::max(largest, std::fabs(v));
+  EXPECT_GT(largest, 0.0) << what << ": no curvature at all";
+  for (std::size_t j = 0; j < n; ++j) {
+    const double h = 1e-5 * std::max(1.0, std::fabs(z[j]));
+    std::vector<double> plus = z, minus = z;
+    plus[j] += h;
+    minus[j] -= h;
+    const std::vector<double> gp = gradient(plus), gm = gradient(minus);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double fd = (gp[i] - gm[i]) / (2 * h), exact = H[i + n * j];
+      EXPECT_NEAR(exact, fd, 1e-6 * std::max(1.0, largest)) << what << " (" << i << ", " << j << ")";
+      EXPECT_EQ(exact, H[j + n * i]) << what << " symmetric at (" << i << ", " << j << ")";
+    }
+  }
+}
+
+// J' c for a column-major m x n Jacobian.
+std::vector<double> transposed_times(const std::vector<double>& J, const std::vector<double>& c, std::size_t n) {
+  std::vector<double> g(n, 0.0);
+  for (std::size_t col = 0; col < n; ++col)
+    for (std::size_t r = 0; r < c.size(); ++r) g[col] += J[r + c.size() * col] * c[r];
+  return g;
+}
+
+// A stage function's z = [x; u] Jacobian [Jx Ju] from its (x, u) outputs.
+template <int m, class Fn>
+std::vector<double> stage_gradient(const std::vector<double>& z, const std::vector<double>& c, const double* p, Fn fn) {
+  std::array<double, (m > 0 ? m : 1)> value{};
+  std::vector<double> J(static_cast<std::size_t>(m * (M::nx + M::nu)));
+  fn(z.data(), z.data() + M::nx, p, value.data(), J.data(), J.data() + m * M::nx);
+  return transposed_times(J, c, static_cast<std::size_t>(M::nx + M::nu));
+}
+
+TEST(EmittedModel, SecondDerivativesAreTheDerivativesOfTheWeightedGradients) {
+  std::array<double, M::np> p = M::default_parameters;
+  std::vector<double> z = level_flight_state(50, 0.1, 4.6, 0.19);
+  z[16] = 0.1;
+  for (double v : {1.0, -2.0, 0.5, 0.3}) z.push_back(v);
+  const std::size_t nz = z.size();
+  std::vector<double> H(nz * nz);
+
+  std::vector<double> lam(M::nx);
+  for (int i = 0; i < M::nx; ++i) lam[static_cast<std::size_t>(i)] = 0.1 * (i % 5) - 0.2;
+  M::ode_hessian(z.data(), z.data() + M::nx, p.data(), lam.data(), H.data());
+  expect_hessian_is_the_gradients_derivative(H, [&](const std::vector<double>& at) {
+    return stage_gradient<M::nx>(at, lam, p.data(), [](const double* x, const double* u, const double* pp, double* f, double* Jx, double* Ju) {
+      M::ode_jacobian(x, u, pp, f, Jx, Ju);
+    });
+  }, z, "ode_hessian");
+
+  const std::vector<double> mu = {0.7, -1.3};
+  M::stage_constraint_hessian(z.data(), z.data() + M::nx, p.data(), mu.data(), H.data());
+  expect_hessian_is_the_gradients_derivative(H, [&](const std::vector<double>& at) {
+    return stage_gradient<M::nh>(at, mu, p.data(), M::stage_constraint);
+  }, z, "stage_constraint_hessian");
+
+  // This problem's residuals are [x; u] and x: linear, so their Hessians are zero.
+  std::vector<double> c(M::ny, 1.0), cN(M::nyN, 1.0);
+  std::vector<double> HN(static_cast<std::size_t>(M::nx * M::nx), 1.0);
+  M::stage_residual_hessian(z.data(), z.data() + M::nx, p.data(), c.data(), H.data());
+  for (double v : H) EXPECT_EQ(v, 0.0);
+  M::terminal_residual_hessian(z.data(), p.data(), cN.data(), HN.data());
+  for (double v : HN) EXPECT_EQ(v, 0.0);
 }
 
 }  // namespace

@@ -76,4 +76,17 @@ concept OcpModel = requires(const double* x, const double* u, const double* p, c
   { M::terminal_slack_weights(p, out1, out2, out3, out4) } noexcept;
 };
 
+// Optional second derivatives (the generator emits them): for a weight vector c, the Hessian
+// H = d2(c' g)/dz2 of the ODE f, the residuals r, rN and the path constraints h, hN, with
+// z = [x; u] at a stage ((nx+nu)^2) and z = x at the terminal node (nx^2), dense, column-major,
+// both triangles. Used by the SQP's constraint curvature and the reference's exact Hessian.
+template <class M>
+concept HasSecondDerivatives = requires(const double* x, const double* u, const double* p, const double* c, double* H) {
+  { M::ode_hessian(x, u, p, c, H) } noexcept;
+  { M::stage_residual_hessian(x, u, p, c, H) } noexcept;
+  { M::stage_constraint_hessian(x, u, p, c, H) } noexcept;
+  { M::terminal_residual_hessian(x, p, c, H) } noexcept;
+  { M::terminal_constraint_hessian(x, p, c, H) } noexcept;
+};
+
 }  // namespace ocpgen
