@@ -15,6 +15,7 @@ option(OCPGEN_BUILD_EXAMPLES "Build the scenario simulator" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Warnings)
+include(NativeArch)
 include(Dependencies)
 
 add_subdirectory(runtime)

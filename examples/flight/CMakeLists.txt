@@ -23,6 +23,7 @@ ocpgen_warnings(flight_sim_lib)
 add_library(flight_nmpc_controller STATIC nmpc_controller.cpp)
 target_link_libraries(flight_nmpc_controller PUBLIC flight_sim_lib aircraft_solver)
 ocpgen_warnings(flight_nmpc_controller)
+ocpgen_native_arch(flight_nmpc_controller)
 
 add_executable(flight_sim main.cpp)
 target_link_libraries(flight_sim PRIVATE flight_nmpc_controller CLI11::CLI11)
