@@ -49,6 +49,9 @@ IpoptSession::IpoptSession(const Options& options)
   require(o.SetStringValue("sb", "yes"), "sb");
   require(o.SetNumericValue("tol", options.tol), "tol");
   require(o.SetIntegerValue("max_iter", options.max_iter), "max_iter");
+  // solve() resolves Hessian::automatic for the model; the session cannot.
+  if (options.hessian == Hessian::automatic)
+    throw std::invalid_argument("IpoptSession: resolve Hessian::automatic with resolve_hessian first");
   const bool limited_memory = options.hessian == Hessian::limited_memory;
   require(o.SetStringValue("hessian_approximation", limited_memory ? "limited-memory" : "exact"),
           "hessian_approximation");

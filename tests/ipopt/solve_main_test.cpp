@@ -103,6 +103,10 @@ TEST(SolveMain, AGuessFileIsReadBack) {
 
 TEST(SolveMain, DerivativeCheckModeReportsNoErrors) {
   EXPECT_EQ(run({"--x0", "0.1,0", "--check-derivatives"}), 0);
+  // The pendulum has no second derivatives: the second-order test checks the differenced Hessian.
+  EXPECT_EQ(run({"--x0", "0.1,0", "--check-derivatives", "--second-order"}), 0);
+  EXPECT_EQ(run({"--x0", "0.1,0", "--check-derivatives", "--second-order", "--hessian", "limited-memory"}), 2);
+  EXPECT_EQ(run({"--x0", "0.1,0", "--second-order"}), 2);  // only with --check-derivatives
 }
 
 TEST(SolveMain, BadInputIsAUsageError) {

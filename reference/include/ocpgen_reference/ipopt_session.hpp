@@ -21,11 +21,13 @@ struct RunStatistics {
 };
 
 // How to run Ipopt's derivative checker: at a random point within `radius` of the starting point,
-// relative tolerance `tolerance`; second order also checks eval_h (needs Hessian::finite_difference).
+// relative tolerance `tolerance`; second order also checks eval_h, computed as `hessian` says
+// (automatic: exact where the model has second derivatives, else finite differences).
 struct DerivativeTest {
   double radius = 0.1;
   double tolerance = 1e-4;
   bool second_order = false;
+  Hessian hessian = Hessian::automatic;
 };
 
 // What Ipopt's derivative checker reported.

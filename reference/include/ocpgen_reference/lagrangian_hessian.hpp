@@ -1,15 +1,15 @@
 #pragma once
-// The Hessian of the Lagrangian obj_factor f + lambda' g by central differences of its exact
-// gradient, one block per shooting node.
+// The Hessian of the Lagrangian obj_factor f + lambda' g, one block per shooting node: exact
+// (exact_node_hessian.hpp) or by central differences of the exact gradient.
 //
 // The Lagrangian separates by node: (x_k, u_k) enter the residual r_k, the rows h_k and Phi_k, while
 // x_{k+1} and the slacks enter g linearly. So the Hessian is block diagonal with
 //   H_k = d/dz [obj_factor J_r' W r + J_h' mu_k + [Sx Su]' pi_{k+1}],   z = (x_k, u_k),
 // (mu_k: both multipliers of a soft row summed, pi_{k+1}: of the continuity row) plus
-// obj_factor * Z on the slacks' diagonal. Each column of H_k takes two evaluations of that gradient
-// at z +- h e_j, h = eps^(1/3) max(1, |z_j|), so the error is O(h^2), about 1e-10 relative: not
-// exact (the integrator has no second-order sensitivities), but it gives Ipopt Newton steps.
-// It owns its own integrators, so differencing leaves the NLP's collocation warm starts alone.
+// obj_factor * Z on the slacks' diagonal. Differenced, each column of H_k takes two evaluations of
+// that gradient at z +- h e_j, h = eps^(1/3) max(1, |z_j|), so the error is O(h^2), about 1e-10
+// relative. It owns its own integrators, so differencing leaves the NLP's collocation warm starts
+// alone.
 #include <array>
 #include <cmath>
 #include <limits>
@@ -17,6 +17,7 @@
 #include <ocpgen/integrators/integrator.hpp>
 #include <ocpgen/model.hpp>
 #include <ocpgen_reference/converged_integration.hpp>
+#include <ocpgen_reference/exact_node_hessian.hpp>
 #include <ocpgen_reference/nlp_layout.hpp>
 #include <ocpgen_reference/solution.hpp>
 
@@ -30,8 +31,12 @@ class LagrangianHessian {
   static constexpr int ny = M::ny, nyN = M::nyN, nh = M::nh, nhN = M::nhN, nsh = M::nsh, nshN = M::nshN;
   static constexpr int nonzeros = N * (nz * (nz + 1) / 2 + 2 * nsh) + nx * (nx + 1) / 2 + 2 * nshN;
 
-  explicit LagrangianHessian(const Parameters<M>& params)
-      : params_(params), integrators_(std::make_unique<Integrator<M>[]>(N)) {}
+  // method: Hessian::exact (the model must have second derivatives) or finite differences otherwise.
+  LagrangianHessian(const Parameters<M>& params, Hessian method)
+      : params_(params), integrators_(std::make_unique<Integrator<M>[]>(N)) {
+    if (resolve_hessian<M>(method) != Hessian::exact) return;
+    if constexpr (HasSecondDerivatives<M>) exact_ = std::make_unique<ExactNodeHessian<M>>(params_);
+  }
 
   // Lower triangle, node by node: the (x_k, u_k) block, then the diagonals of sl_k and su_k.
   template <class Sink>
@@ -135,6 +140,8 @@ class LagrangianHessian {
                    std::array<double, nz * nz>& block) {
     const auto mu = L::template path_row_multipliers<nh, nsh>(k, M::idxsh, lambda);
     const double* pi = lambda + L::continuity_row(k);
+    if constexpr (HasSecondDerivatives<M>)
+      if (exact_) return exact_->stage(k, w + L::x(k), obj_factor, mu, pi, block);
     return difference<nz>(
         w, L::x(k),
         [&](const double* z, std::array<double, nz>& g) {
@@ -146,6 +153,8 @@ class LagrangianHessian {
   bool terminal_block(const double* w, double obj_factor, const double* lambda,
                       std::array<double, nx * nx>& block) {
     const auto mu = L::template path_row_multipliers<nhN, nshN>(N, M::idxshN, lambda);
+    if constexpr (HasSecondDerivatives<M>)
+      if (exact_) return exact_->terminal(w + L::x(N), obj_factor, mu, block);
     return difference<nx>(
         w, L::x(N),
         [&](const double* x, std::array<double, nx>& g) { return terminal_gradient(x, obj_factor, mu, g); },
@@ -154,6 +163,7 @@ class LagrangianHessian {
 
   const Parameters<M>& params_;
   std::unique_ptr<Integrator<M>[]> integrators_;
+  std::unique_ptr<typename ExactNodeHessianFor<M>::type> exact_;  // set for Hessian::exact
 };
 
 }  // namespace ocpgen::reference

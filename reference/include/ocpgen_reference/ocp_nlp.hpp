@@ -3,9 +3,9 @@
 // linearises, with the same integrator (one ocpgen::Integrator<M> per shooting interval, so
 // collocation warm starts stay per interval), the same least-squares costs, bounds and soft rows.
 // Variable and row order: nlp_layout.hpp. First derivatives are exact (integrator sensitivities,
-// model Jacobians). The integrator has no second-order sensitivities, so the Hessian is either
-// Ipopt's limited-memory update (the default: eval_h is then never called) or central differences
-// of the exact Lagrangian gradient (lagrangian_hessian.hpp), chosen by Options::hessian.
+// model Jacobians). eval_h gives the exact Hessian of the Lagrangian for models with second
+// derivatives (exact_node_hessian.hpp) or central differences of the exact Lagrangian gradient
+// (lagrangian_hessian.hpp); with Ipopt's limited-memory update it is never called.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -32,10 +32,12 @@ class OcpNlp final : public Ipopt::TNLP {
   static constexpr int ny = M::ny, nyN = M::nyN, nh = M::nh, nhN = M::nhN;
   static constexpr int nsh = M::nsh, nshN = M::nshN, nbx = M::nbx, nbu = M::nbu;
 
-  OcpNlp(const std::array<double, nx>& x0, Parameters<M> params, const Guess<M>& guess)
+  // hessian: what eval_h computes (automatic: exact where the model allows, else differences).
+  OcpNlp(const std::array<double, nx>& x0, Parameters<M> params, const Guess<M>& guess,
+         Hessian hessian = Hessian::automatic)
       : x0_(x0),
         params_(std::move(params)),
-        hessian_(params_),
+        hessian_(params_, hessian),
         w0_(L::n, 0.0),
         integrators_(std::make_unique<Integrator<M>[]>(N)),
         cached_w_(L::n, std::nan("")),

@@ -4,6 +4,7 @@
 #include <array>
 #include <map>
 #include <ocpgen/model.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -32,15 +33,30 @@ Guess<M> constant_guess(const std::array<double, M::nx>& x0) {
           std::vector<std::array<double, M::nu>>(M::N, std::array<double, M::nu>{})};
 }
 
-// Ipopt's Hessian of the Lagrangian: its limited-memory BFGS update, or central differences of the
-// exact gradient (Newton-like steps, ~1e-10 accurate, 2 (nx+nu) integrations per node and Hessian).
-enum class Hessian { limited_memory, finite_difference };
+// Ipopt's Hessian of the Lagrangian:
+// - limited_memory: Ipopt's limited-memory BFGS update;
+// - finite_difference: central differences of the exact gradient (Newton-like steps, ~1e-10
+//   accurate, 2 (nx+nu) integrations per node and Hessian);
+// - exact: the model's second derivatives and the integrator's second-order adjoint
+//   (exact_node_hessian.hpp), for models with ocpgen::HasSecondDerivatives;
+// - automatic: exact where the model has second derivatives, else limited_memory.
+enum class Hessian { limited_memory, finite_difference, exact, automatic };
+
+// What `requested` means for model M: automatic becomes exact where M has second derivatives, else
+// `fallback`. Throws std::invalid_argument for exact on a model without them.
+template <OcpModel M>
+Hessian resolve_hessian(Hessian requested, Hessian fallback = Hessian::limited_memory) {
+  if (requested == Hessian::exact && !HasSecondDerivatives<M>)
+    throw std::invalid_argument("exact Hessian: the model has no second derivatives");
+  if (requested != Hessian::automatic) return requested;
+  return HasSecondDerivatives<M> ? Hessian::exact : fallback;
+}
 
 struct Options {
   double tol = 1e-10;  // Ipopt's scaled NLP error tolerance (1e-11 can stall at "acceptable")
   int max_iter = 3000;
   int print_level = 0;  // Ipopt's console verbosity: 0 is silent, 5 is Ipopt's default
-  Hessian hessian = Hessian::limited_memory;
+  Hessian hessian = Hessian::automatic;
   // Pairs kept by the limited-memory Hessian: Ipopt's default 6 leaves a 10x larger primal error
   // on the LQ test at the same tol (5e-9 instead of 5e-10).
   int lbfgs_history = 20;

@@ -6,6 +6,7 @@
 #include <ocpgen_reference/ipopt_session.hpp>
 #include <ocpgen_reference/ocp_nlp.hpp>
 #include <ocpgen_reference/solution.hpp>
+#include <stdexcept>
 
 namespace ocpgen::reference {
 
@@ -23,14 +24,21 @@ Solution<M> run(IpoptSession& session, const Ipopt::SmartPtr<OcpNlp<M>>& nlp) {
   return solution;
 }
 
+template <OcpModel M>
+Options resolved(Options options, Hessian fallback = Hessian::limited_memory) {
+  options.hessian = resolve_hessian<M>(options.hessian, fallback);
+  return options;
+}
+
 }  // namespace detail
 
 // Cold start from a primal guess.
 template <OcpModel M>
 Solution<M> solve(const std::array<double, M::nx>& x0, const Parameters<M>& params, const Guess<M>& guess,
                   const Options& options = {}) {
-  IpoptSession session(options);
-  Ipopt::SmartPtr<OcpNlp<M>> nlp = new OcpNlp<M>(x0, params, guess);
+  const Options o = detail::resolved<M>(options);
+  IpoptSession session(o);
+  Ipopt::SmartPtr<OcpNlp<M>> nlp = new OcpNlp<M>(x0, params, guess, o.hessian);
   return detail::run<M>(session, nlp);
 }
 
@@ -46,24 +54,29 @@ Solution<M> solve(const std::array<double, M::nx>& x0, const Parameters<M>& para
 template <OcpModel M>
 Solution<M> solve(const std::array<double, M::nx>& x0, const Parameters<M>& params,
                   const Solution<M>& previous, const Options& options = {}) {
-  IpoptSession session(options);
+  const Options o = detail::resolved<M>(options);
+  IpoptSession session(o);
   session.enable_warm_start();
-  Ipopt::SmartPtr<OcpNlp<M>> nlp = new OcpNlp<M>(x0, params, constant_guess<M>(x0));
+  Ipopt::SmartPtr<OcpNlp<M>> nlp = new OcpNlp<M>(x0, params, constant_guess<M>(x0), o.hessian);
   nlp->warm_start_from(previous);
   return detail::run<M>(session, nlp);
 }
 
 // Ipopt's derivative checker (forward differences of f and g against eval_grad_f and eval_jac_g,
-// and of the gradients against eval_h if second order) near the guess; no iterations are taken.
+// and of the gradients against eval_h if second order, with test.hessian) near the guess; no
+// iterations are taken.
 template <OcpModel M>
 DerivativeCheck check_derivatives(const std::array<double, M::nx>& x0, const Parameters<M>& params,
                                   const Guess<M>& at, const DerivativeTest& test = {}) {
   Options options;
   options.max_iter = 0;
-  if (test.second_order) options.hessian = Hessian::finite_difference;
+  options.hessian = test.second_order ? test.hessian : Hessian::limited_memory;
+  options = detail::resolved<M>(options, Hessian::finite_difference);
+  if (test.second_order && options.hessian == Hessian::limited_memory)
+    throw std::invalid_argument("the second-order derivative check needs an exact or differenced Hessian");
   IpoptSession session(options);
   session.enable_derivative_check(test);
-  Ipopt::SmartPtr<OcpNlp<M>> nlp = new OcpNlp<M>(x0, params, at);
+  Ipopt::SmartPtr<OcpNlp<M>> nlp = new OcpNlp<M>(x0, params, at, options.hessian);
   session.optimize(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
   return session.derivative_check();
 }

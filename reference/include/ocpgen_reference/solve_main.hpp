@@ -3,7 +3,8 @@
 //   int main(int argc, char** argv) { return ocpgen::reference::solve_main<name::Model>(argc, argv); }
 // Usage: <name>_reference --x0 "v,v,..." | --x0-file F  [--params F] [--param "node index value..."]
 //          [--guess F.csv] [--output F.csv|F.json|-] [--format csv|json] [--tol T] [--max-iter K]
-//          [--print-level L] [--hessian limited-memory|finite-difference] [--check-derivatives]
+//          [--print-level L] [--hessian auto|exact|limited-memory|finite-difference]
+//          [--check-derivatives [--second-order]]
 // Exit status: 0 solved (or no derivative errors), 1 Ipopt did not converge (the solution is still
 // written) or the checker found errors, 2 bad usage or input, 3 any other failure.
 #include <CLI/CLI.hpp>
@@ -21,10 +22,10 @@ template <OcpModel M>
 int solve_main(int argc, char** argv) {
   CLI::App cli{fmt::format("Solve the model's OCP (nx = {}, nu = {}, np = {}, N = {}) with Ipopt", M::nx,
                            M::nu, M::np, M::N)};
-  std::string x0_list, x0_file, params_file, guess_file, output = "-", format, hessian = "limited-memory";
+  std::string x0_list, x0_file, params_file, guess_file, output = "-", format, hessian = "auto";
   std::vector<std::string> param_lines;
   Options options;
-  bool check = false;
+  bool check = false, second_order = false;
   cli.add_option("--x0", x0_list, "initial state, nx numbers");
   cli.add_option("--x0-file", x0_file, "file holding the initial state");
   cli.add_option("--params", params_file, "parameter overrides, lines 'node index value...' (node * = all)");
@@ -36,10 +37,16 @@ int solve_main(int argc, char** argv) {
   cli.add_option("--tol", options.tol, "Ipopt's tol");
   cli.add_option("--max-iter", options.max_iter, "Ipopt's max_iter");
   cli.add_option("--print-level", options.print_level, "Ipopt's print_level (0 = silent)");
-  cli.add_option("--hessian", hessian, "limited-memory (default) or finite-difference")
-      ->check(CLI::IsMember({"limited-memory", "finite-difference"}));
+  cli.add_option("--hessian", hessian,
+                 "auto (default: exact if the model has second derivatives, else limited-memory), exact, "
+                 "limited-memory or finite-difference")
+      ->check(CLI::IsMember({"auto", "exact", "limited-memory", "finite-difference"}));
   cli.add_flag("--check-derivatives", check,
                "run Ipopt's first-order derivative checker at the guess instead");
+  cli.add_flag("--second-order", second_order,
+               "with --check-derivatives: Ipopt's second-order test of the --hessian chosen "
+               "(auto: exact if the model has second derivatives, else finite-difference)")
+      ->needs("--check-derivatives");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -49,8 +56,12 @@ int solve_main(int argc, char** argv) {
     return 2;
   }
 
-  options.hessian = hessian == "finite-difference" ? Hessian::finite_difference : Hessian::limited_memory;
+  options.hessian = hessian == "exact"               ? Hessian::exact
+                    : hessian == "limited-memory"    ? Hessian::limited_memory
+                    : hessian == "finite-difference" ? Hessian::finite_difference
+                                                     : Hessian::automatic;
   try {
+    resolve_hessian<M>(options.hessian);  // exact on a model without second derivatives is bad usage
     if (x0_list.empty() == x0_file.empty())
       throw std::invalid_argument("give exactly one of --x0, --x0-file");
     const std::vector<double> x0_values = parse_numbers(x0_file.empty() ? x0_list : read_text_file(x0_file));
@@ -68,7 +79,8 @@ int solve_main(int argc, char** argv) {
                                               : guess_from_table<M>(parse_table(read_text_file(guess_file)));
 
     if (check) {
-      const DerivativeCheck result = check_derivatives<M>(x0, params, guess);
+      const DerivativeCheck result =
+          check_derivatives<M>(x0, params, guess, {.second_order = second_order, .hessian = options.hessian});
       std::cout << result.log;
       return result.errors == 0 ? 0 : 1;
     }
