@@ -153,23 +153,25 @@ struct Outcome {
 };
 
 // Solves the case with Ipopt and SQP from the same guess and asserts the acceptance criteria.
-Outcome expect_sqp_reaches_ipopt(const Case& c, const char* label,
-                                 const ref::Options& options = agreement::ipopt_options()) {
+Outcome expect_sqp_reaches_ipopt(const Case& c, const char* label, bool constraint_curvature = false) {
   Outcome out;
-  out.ipopt = ref::solve<Model>(c.x0, c.p, c.guess, options);
+  out.ipopt = ref::solve<Model>(c.x0, c.p, c.guess, agreement::ipopt_options());
   EXPECT_TRUE(out.ipopt.converged) << label << ": Ipopt " << out.ipopt.status_name;
   ocpgen::Status status{};
-  const auto sqp = agreement::sqp_from<Model>(c.x0, c.p, c.guess, status);
+  const auto sqp = agreement::sqp_from<Model>(c.x0, c.p, c.guess, status, constraint_curvature);
   EXPECT_EQ(status, ocpgen::Status::success)
       << label << ": SQP status " << static_cast<int>(status) << " after " << sqp->stats().sqp_iterations
       << " iterations, KKT residual " << sqp->stats().kkt_residual;
   const auto a = agreement::trajectory_of(out.ipopt);
   const auto b = agreement::trajectory_of(*sqp);
   const agreement::Comparison d = agreement::compare<Model>(a, b, c.p);
-  std::printf("%s: Ipopt %d iterations %.3f s CPU, f = %.12g; SQP %d iterations; primal %.2e, objective %.2e, "
-              "%d active rows, %zu differ\n",
+  std::printf("%s: Ipopt %d iterations %.3f s CPU, f = %.12g; SQP %d iterations (%d with constraint curvature, "
+              "%ld projected, %ld Gauss-Newton fallbacks), KKT %.2e; primal %.2e, objective %.2e, %d active rows, "
+              "%zu differ\n",
               label, out.ipopt.iterations, out.ipopt.cpu_time, out.ipopt.objective, sqp->stats().sqp_iterations,
-              d.primal, d.objective, d.active_rows, d.active_set_differences.size());
+              sqp->stats().curvature_steps, sqp->stats().curvature_projections, sqp->stats().curvature_fallbacks,
+              sqp->stats().kkt_residual, d.primal,
+              d.objective, d.active_rows, d.active_set_differences.size());
   EXPECT_NEAR(agreement::objective(a, c.p), out.ipopt.objective, 1e-8 * std::abs(out.ipopt.objective))
       << "the test's objective is not Ipopt's";
   EXPECT_LT(d.primal, 1e-6) << label;
@@ -237,31 +239,50 @@ TEST_F(AircraftAgainstIpopt, StraightFlightFromAPerturbedTrim) {
               warm.iterations, warm.cpu_time);
 }
 
-// 7 s into the U-turn flown in closed loop by the generated RTI controller (examples/flight), 1 s
-// into the arc (radius 75 m at 50 m/s: 3.5 g, beyond the envelope): the measured state, the
-// runtime data of that instant and the controller's shifted plan as the guess. (From the arc's
-// banked reference as the guess, a state no trajectory passes through at that speed, the full SQP
-// stops with a QP numerical failure after 4 iterations at KKT 2.5e4: measured.)
-// Disabled until it passes (docs/reference.md, "Open"): Ipopt converges here (20 iterations,
-// f = 439.16), the full SQP does not: 200 iterations end at KKT 0.16 (primal 5e-2, objective
-// 9e-5 off, envelope row 4 inside its limit at node 4 where Ipopt has it on it); its 1e-10 QPs
-// stop with numerical_failure and are solved again at 1e-8.
-TEST_F(AircraftAgainstIpopt, DISABLED_UTurnWithEnvelopeRowsBeyondTheirLimits) {
+// `now` seconds into the U-turn flown in closed loop by the generated RTI controller
+// (examples/flight): the measured state, the runtime data of that instant and the controller's
+// shifted plan as the guess. (From the arc's banked reference as the guess, a state no trajectory
+// passes through at that speed, the full SQP stops with a QP numerical failure after 4
+// iterations at KKT 2.5e4.)
+Case uturn_case(double now) {
   const flight::Scenario uturn = load("uturn");
-  const double now = 7.0;
   auto solver = std::make_unique<::aircraft::Solver>();
   flight::RtiController<::aircraft::Solver> rti(*solver, "nmpc");
   flight::SimulationOptions options;
   options.duration = now;
   const flight::RunRecord run = flight::simulate(uturn, rti, options);
-  ASSERT_FALSE(run.diverged);
+  EXPECT_FALSE(run.diverged);
   const State x0 = run.samples.back().x;
   const RuntimeData data = runtime_data_at(uturn, now);
   ref::Guess<Model> guess = ref::constant_guess<Model>(x0);
   for (int k = 0; k <= Model::N; ++k) guess.x[k] = solver->state(k);
   for (int k = 0; k < Model::N; ++k) guess.u[k] = solver->control(k);
-  const Outcome out = expect_sqp_reaches_ipopt({x0, data.p, guess}, "uturn");
+  return {x0, data.p, guess};
+}
+
+int rows_at_a_limit(const std::vector<agreement::Row>& rows, int first, int count) {
+  int n = 0;
+  for (int i = first; i < first + count; ++i)
+    n += agreement::count(rows, true, i, Standing::at_lower) + agreement::count(rows, true, i, Standing::at_upper);
+  return n;
+}
+
+// 3 s into the arc (radius 75 m at 50 m/s: 3.5 g, beyond the envelope). Measured: Ipopt 25
+// iterations, f = 353.754, two envelope rows beyond their limits; the SQP 17-18 iterations (with
+// the constraint curvature: 33, every QP with its indefinite blocks projected).
+TEST_F(AircraftAgainstIpopt, UTurnWithEnvelopeRowsBeyondTheirLimits) {
+  const Outcome out = expect_sqp_reaches_ipopt(uturn_case(9.0), "uturn at 9 s");
   EXPECT_GT(rows_beyond(out.rows, first_envelope_row, envelope_rows), 0) << "no envelope slack is positive";
+}
+
+// 1 s into the arc, where Ipopt's optimum (20 iterations, f = 439.156) has seven envelope rows on
+// their limits and none beyond. Measured: the Gauss-Newton SQP ends 200 iterations at KKT 0.16
+// (primal 5e-2 off, envelope row 4 inside its limit at node 4); with the path rows' curvature it
+// agrees in 105 iterations, all but the first with the QP's indefinite node blocks projected
+// (rti_curvature.hpp).
+TEST_F(AircraftAgainstIpopt, UTurnOnItsEnvelopeLimitsWithTheConstraintCurvature) {
+  const Outcome out = expect_sqp_reaches_ipopt(uturn_case(7.0), "uturn at 7 s, constraint curvature", true);
+  EXPECT_GT(rows_at_a_limit(out.rows, first_envelope_row, envelope_rows), 0) << "no envelope row is on its limit";
 }
 
 // Trim at x = 200 m, 2 s before the obstacle's front.
@@ -298,9 +319,11 @@ ref::Guess<Model> cleared_guess(ref::Guess<Model> g, const RuntimeData& data) {
 // criteria are checked where each solver starts from the other's solution.
 // Disabled until it passes (docs/reference.md, "Open"): Ipopt started at the SQP's solution stays
 // there (objective 3e-12, same active set) but 1.4e-5 off in the primal; the SQP started at
-// Ipopt's optimum leaves it (KKT 1.3e-3 after 200 iterations): the Gauss-Newton iteration
-// lacks the ball rows' curvature (multipliers near W_obs_l1 = 1e4), and there its contraction
-// factor exceeds one.
+// Ipopt's optimum does not converge: two full steps (second-order corrections) take its KKT
+// residual from 1e-2 to 1.3e-3, then every line search backtracks to steps of 2e-6 to 1.5e-5 (KKT
+// 1.3e-3 after 200 iterations). Not the missing curvature: with the ball rows' curvature
+// (RtiOptions::sqp_constraint_curvature; node 4's block then has an eigenvalue -29, yet every QP
+// is solved without projection) the same happens at KKT 1.9e-3.
 TEST_F(AircraftAgainstIpopt, DISABLED_ObstacleOnThePath) {
   const flight::Scenario scenario = load("obstacles");
   const State x0 = trim_at_200m(trim());

@@ -9,6 +9,8 @@
 // feedback(x0) embeds the measured state as the QP's fixed x_0, solves the QP, takes the full
 // step and returns u0; shift() moves the iterate one interval forward. sqp(x0) repeats
 // preparation and QP to a KKT tolerance with a line search on an exact-penalty merit function.
+// Either may add the path constraints' curvature to the Gauss-Newton Hessian (RtiOptions,
+// rti_curvature.hpp) when the model has second derivatives (HasSecondDerivatives).
 //
 // The QP is written in the step (dx, du) from the iterate; slacks are absolute. On any failure
 // the iterate is kept and the returned control is its first one (after shift(): the previous
@@ -74,9 +76,16 @@ class RtiSolver {
   double kkt_residual(const State& x0) const noexcept;
 
  private:
-  Status linearise() noexcept;
+  Status prepare(bool curvature) noexcept;
+  Status linearise(bool curvature) noexcept;
   bool linearise_stage(int k) noexcept;
   bool linearise_terminal() noexcept;
+  bool stage_cost_blocks(int k) noexcept;
+  bool terminal_cost_blocks() noexcept;
+  // the path rows' curvature (rti_curvature.hpp)
+  bool add_constraint_curvature(bool project) noexcept;
+  void use_gauss_newton_hessian() noexcept;
+  bool weaken_hessian() noexcept;
   Status solve_qp(const State& x0) noexcept;
   bool qp_usable(Status s) const noexcept;
   bool step_finite() const noexcept;
@@ -104,6 +113,8 @@ class RtiSolver {
   std::array<std::array<double, nh>, N> h_{};
   std::array<double, nhN> hN_{};
   bool prepared_ = false;  // qp_ holds the linearisation at the current iterate
+  bool curvature_in_qp_ = false;      // qp_'s Hessian blocks hold the path rows' curvature
+  bool curvature_projected_ = false;  // ... with its indefinite node blocks projected
   Status preparation_status_ = Status::success;
   // After a failure the collocation warm starts may hold finite garbage (the solution of a bad
   // parameter set): the next preparation() starts every integrator cold.
@@ -120,6 +131,7 @@ class RtiSolver {
 
 }  // namespace ocpgen
 
+#include "ocpgen/rti_curvature.hpp"
 #include "ocpgen/rti_kkt.hpp"
 #include "ocpgen/rti_linearisation.hpp"
 #include "ocpgen/rti_sqp.hpp"

@@ -3,7 +3,8 @@
 // sensitivities, b_k = phi(x_k, u_k) - x_{k+1}; Gauss-Newton cost blocks from the residual
 // Jacobians, [Q S'; S R] = J' W J and [q; r] = J' W r (Bock 1983; Diehl et al. 2005, sec. 3.2),
 // formed from the nonzeros of J;
-// path constraints h + C dx + D du within [lh, uh]; boxes shifted by the iterate.
+// path constraints h + C dx + D du within [lh, uh]; boxes shifted by the iterate. Optionally the
+// path rows' curvature is added to the Gauss-Newton blocks (rti_curvature.hpp).
 #include <cmath>
 
 #include <array>
@@ -46,7 +47,9 @@ void gauss_newton(const qp::Vec<ny>& r, const qp::Vec<ny>& w, const qp::Mat<ny, 
 }  // namespace rti_detail
 
 template <OcpModel M>
-Status RtiSolver<M>::linearise() noexcept {
+Status RtiSolver<M>::linearise(bool curvature) noexcept {
+  curvature_in_qp_ = false;
+  curvature_projected_ = false;
   for (int k = 0; k < N; ++k) {
     const Status s = integrator_.integrate(warm_[k], x_[k].data(), u_[k].data(), p_[k].data(),
                                            qp_.b[k].data(), qp_.A[k].data(), qp_.B[k].data());
@@ -54,19 +57,21 @@ Status RtiSolver<M>::linearise() noexcept {
     for (int i = 0; i < nx; ++i) qp_.b[k](i) -= x_[k + 1][i];
     if (!linearise_stage(k)) return Status::numerical_failure;
   }
-  return linearise_terminal() ? Status::success : Status::numerical_failure;
+  if (!linearise_terminal()) return Status::numerical_failure;
+  if (curvature) add_constraint_curvature(false);
+  return Status::success;
 }
 
+// The Gauss-Newton blocks Q_k, S_k, R_k and the gradient q_k, r_k of stage k; false if the
+// residuals are not finite.
 template <OcpModel M>
-bool RtiSolver<M>::linearise_stage(int k) noexcept {
+bool RtiSolver<M>::stage_cost_blocks(int k) noexcept {
   constexpr int ny = M::ny;
-  const double* x = x_[k].data();
-  const double* u = u_[k].data();
-  const double* p = p_[k].data();
   constexpr int nw = nx + nu;
+  const double* p = p_[k].data();
   qp::Vec<ny> r, w;
   qp::Mat<ny, nw> J;  // [Jx Ju]
-  M::stage_residual(x, u, p, r.data(), J.data(), J.data() + ny * nx);
+  M::stage_residual(x_[k].data(), u_[k].data(), p, r.data(), J.data(), J.data() + ny * nx);
   M::stage_weights(p, w.data());
   qp::Mat<nw, nw> H;
   qp::Vec<nw> g;
@@ -78,6 +83,28 @@ bool RtiSolver<M>::linearise_stage(int k) noexcept {
   qp_.r[k] = g.template tail<nu>();
   qp_.Q[k].diagonal().array() += options_.hessian_regularisation;
   qp_.R[k].diagonal().array() += options_.hessian_regularisation;
+  return all_finite(r.data(), ny) && all_finite(J.data(), ny * nw) && all_finite(w.data(), ny);
+}
+
+template <OcpModel M>
+bool RtiSolver<M>::terminal_cost_blocks() noexcept {
+  constexpr int nyN = M::nyN;
+  const double* p = p_[N].data();
+  qp::Vec<nyN> r, w;
+  qp::Mat<nyN, nx> Jx;
+  M::terminal_residual(x_[N].data(), p, r.data(), Jx.data());
+  M::terminal_weights(p, w.data());
+  rti_detail::gauss_newton(r, w, Jx, qp_.Q[N], qp_.q[N]);
+  qp_.Q[N].diagonal().array() += options_.hessian_regularisation;
+  return all_finite(r.data(), nyN) && all_finite(Jx.data(), nyN * nx) && all_finite(w.data(), nyN);
+}
+
+template <OcpModel M>
+bool RtiSolver<M>::linearise_stage(int k) noexcept {
+  const double* x = x_[k].data();
+  const double* u = u_[k].data();
+  const double* p = p_[k].data();
+  const bool cost_finite = stage_cost_blocks(k);
 
   qp::Vec<nh> lh, uh;
   M::stage_constraint(x, u, p, h_[k].data(), qp_.C[k].data(), qp_.D[k].data());
@@ -101,22 +128,15 @@ bool RtiSolver<M>::linearise_stage(int k) noexcept {
     qp_.lbu[k](i) = lb(i) - u[M::idxbu[i]];
     qp_.ubu[k](i) = ub(i) - u[M::idxbu[i]];
   }
-  return all_finite(r.data(), ny) && all_finite(J.data(), ny * nw) && all_finite(w.data(), ny) &&
-         all_finite(h_[k].data(), nh) && all_finite(qp_.C[k].data(), nh * nx) &&
+  return cost_finite && all_finite(h_[k].data(), nh) && all_finite(qp_.C[k].data(), nh * nx) &&
          all_finite(qp_.D[k].data(), nh * nu);
 }
 
 template <OcpModel M>
 bool RtiSolver<M>::linearise_terminal() noexcept {
-  constexpr int nyN = M::nyN;
   const double* x = x_[N].data();
   const double* p = p_[N].data();
-  qp::Vec<nyN> r, w;
-  qp::Mat<nyN, nx> Jx;
-  M::terminal_residual(x, p, r.data(), Jx.data());
-  M::terminal_weights(p, w.data());
-  rti_detail::gauss_newton(r, w, Jx, qp_.Q[N], qp_.q[N]);
-  qp_.Q[N].diagonal().array() += options_.hessian_regularisation;
+  const bool cost_finite = terminal_cost_blocks();
 
   qp::Vec<nhN> lh, uh;
   M::terminal_constraint(x, p, hN_.data(), qp_.CN.data());
@@ -132,8 +152,7 @@ bool RtiSolver<M>::linearise_terminal() noexcept {
     qp_.lbx[N](i) = lb(i) - x[M::idxbx[i]];
     qp_.ubx[N](i) = ub(i) - x[M::idxbx[i]];
   }
-  return all_finite(r.data(), nyN) && all_finite(Jx.data(), nyN * nx) &&
-         all_finite(w.data(), nyN) && all_finite(hN_.data(), nhN) &&
+  return cost_finite && all_finite(hN_.data(), nhN) &&
          all_finite(qp_.CN.data(), nhN * nx);
 }
 

@@ -15,6 +15,16 @@ struct RtiOptions {
   // false treats it as a failure (the safe control is returned and the iterate is kept).
   bool accept_capped_qp = true;
   double hessian_regularisation = 0.0;  // added to diag(Q), diag(R) of the Gauss-Newton Hessian
+  // Add the path rows' curvature sum_i (lam_u,i - lam_l,i) d2h_i/dz2, weighted by the last QP's
+  // multipliers, to the Gauss-Newton Hessian (rti_curvature.hpp): in preparation() (the RTI) and
+  // in sqp(). A QP that fails with it is solved again with its indefinite node blocks projected,
+  // then with Gauss-Newton (RtiStats::curvature_projections, curvature_fallbacks).
+  // Ignored unless the model has second derivatives (HasSecondDerivatives). Off by default for
+  // both. RTI: a failing feedback QP would be solved again. sqp(), measured (docs/reference.md):
+  // it takes the aircraft U-turn at 7 s to Ipopt's optimum where Gauss-Newton stalls, but leads
+  // the cart-pole obstacle case from the same guess to another local minimum than Ipopt's.
+  bool rti_constraint_curvature = false;
+  bool sqp_constraint_curvature = false;
   // Full SQP (sqp()): stop when the KKT residual is below the tolerance.
   double sqp_tolerance = 1e-8;
   int sqp_max_iterations = 50;
@@ -37,10 +47,15 @@ struct RtiStats {
   int qp_iterations = 0;               // of the last QP
   int sqp_iterations = 0;              // of the last sqp() call
   int second_order_corrections = 0;    // accepted corrected steps of the last sqp() call
+  int curvature_steps = 0;             // steps of the last sqp() call from a QP with curvature
   double kkt_residual = 0.0;           // last computed by sqp()
   double step_length = 1.0;            // last line-search step of sqp()
   long preparations = 0, feedbacks = 0, shifts = 0, qp_solves = 0, failures = 0;
   long qp_iterations_total = 0;
+  // The constraint curvature's safeguard (rti_curvature.hpp), over all calls: QPs that failed
+  // with it and were solved again with its indefinite node blocks projected, and QPs solved again
+  // with the Gauss-Newton Hessian (after the projected one failed, or none was indefinite).
+  long curvature_projections = 0, curvature_fallbacks = 0;
   // seconds of the last call of each phase, when options.clock is set
   double preparation_time = 0.0, feedback_time = 0.0, sqp_time = 0.0;
 };

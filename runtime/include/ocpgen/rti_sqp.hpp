@@ -1,6 +1,7 @@
 #pragma once
-// RtiSolver::sqp: full Gauss-Newton SQP for verification. Each iteration linearises, solves the
-// QP and takes a step of length alpha found by backtracking on the exact L1 penalty merit
+// RtiSolver::sqp: full SQP for verification, with the Gauss-Newton Hessian, optionally plus the
+// path rows' curvature (rti_curvature.hpp). Each iteration linearises, solves the QP and takes a
+// step of length alpha found by backtracking on the exact L1 penalty merit
 //   phi(w) = f(w) + sum soft penalties(w) + nu * (L1 norm of the violated hard constraints)
 // with the slacks eliminated at their optimal values, Armijo condition
 //   phi(w + alpha d) <= phi(w) + eta alpha D,   D = m(d) - m(0) - nu * infeasibility(w),
@@ -81,6 +82,7 @@ Status RtiSolver<M>::sqp(const State& x0) noexcept {
   const double start = now();
   stats_.sqp_iterations = 0;
   stats_.second_order_corrections = 0;
+  stats_.curvature_steps = 0;
   if (!all_finite(x0.data(), nx)) return finish(Status::nonfinite_input);
   // The QP solved well below the KKT target: its residuals are the step's error, and the KKT
   // residual is measured with its multipliers, so a QP stopped at the target leaves the SQP
@@ -92,7 +94,7 @@ Status RtiSolver<M>::sqp(const State& x0) noexcept {
   double penalty = 0.0;
   Status s = Status::success;
   for (;;) {
-    s = preparation();
+    s = prepare(options_.sqp_constraint_curvature);
     if (s != Status::success) break;
     stats_.kkt_residual = kkt_residual(x0);
     if (stats_.kkt_residual <= options_.sqp_tolerance) break;
@@ -151,6 +153,7 @@ Status RtiSolver<M>::sqp(const State& x0) noexcept {
     u_ = u_trial_;
     duals_ = qp_solution_;
     stats_.step_length = alpha;
+    if (curvature_in_qp_) ++stats_.curvature_steps;
     ++stats_.sqp_iterations;
   }
   ipm_.options() = qp_options_saved;
@@ -171,16 +174,20 @@ qp::IpmOptions RtiSolver<M>::tightened(const qp::IpmOptions& user) const noexcep
   return o;
 }
 
-// The QP at the tight tolerances, again at the user's if that fails (sqp()).
+// The QP at the tight tolerances, again at the user's if that fails (sqp()); if both fail with
+// the constraint curvature in the Hessian, both again with a safer Hessian (rti_curvature.hpp).
 template <OcpModel M>
 Status RtiSolver<M>::solve_sqp_qp(const State& x0, const qp::IpmOptions& tight,
                                   const qp::IpmOptions& user) noexcept {
-  ipm_.options() = tight;
-  Status s = solve_qp(x0);
-  if (!qp_usable(s)) {
-    ipm_.options() = user;
+  Status s = Status::success;
+  do {
+    ipm_.options() = tight;
     s = solve_qp(x0);
-  }
+    if (!qp_usable(s)) {
+      ipm_.options() = user;
+      s = solve_qp(x0);
+    }
+  } while (!qp_usable(s) && weaken_hessian());
   return s;
 }
 

@@ -108,6 +108,11 @@ void RtiSolver<M>::set_control_guess(int k, const Control& u) noexcept {
 
 template <OcpModel M>
 Status RtiSolver<M>::preparation() noexcept {
+  return prepare(options_.rti_constraint_curvature);
+}
+
+template <OcpModel M>
+Status RtiSolver<M>::prepare(bool curvature) noexcept {
   const double start = now();
   ++stats_.preparations;
   prepared_ = false;
@@ -122,7 +127,7 @@ Status RtiSolver<M>::preparation() noexcept {
       for (auto& w : warm_) w.reset();
       cold_start_ = false;
     }
-    s = linearise();
+    s = linearise(curvature);
   }
   prepared_ = s == Status::success;
   preparation_status_ = s;
@@ -138,6 +143,7 @@ Status RtiSolver<M>::feedback(const State& x0, Control& u0) noexcept {
   Status s = all_finite(x0.data(), nx) ? Status::success : Status::nonfinite_input;
   if (s == Status::success && !prepared_) s = preparation();
   if (s == Status::success) s = solve_qp(x0);
+  while (!qp_usable(s) && weaken_hessian()) s = solve_qp(x0);
   if (qp_usable(s)) {
     point_along_step(1.0, x_, u_);
     x_[0] = x0;
