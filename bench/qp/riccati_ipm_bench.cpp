@@ -10,11 +10,13 @@
 namespace ocpgen::qp::test {
 namespace {
 
+// Default options unless `options` is given.
 template <Dims dm>
-void solve_repeatedly(benchmark::State& state, const OcpQp<dm>& qp, bool scale_mu0 = false) {
+void solve_repeatedly(benchmark::State& state, const OcpQp<dm>& qp,
+                      const IpmOptions& options = IpmOptions{}) {
   auto sol = std::make_unique<OcpQpSolution<dm>>();
   auto solver = std::make_unique<RiccatiIpm<dm>>();
-  solver->options().scale_mu0 = scale_mu0;
+  solver->options() = options;
   Status status = Status::success;
   for (auto _ : state) {
     status = solver->solve(qp, *sol);
@@ -36,14 +38,17 @@ void BM_Aircraft(benchmark::State& state) {
 }
 BENCHMARK(BM_Aircraft<20>)->Name("aircraft/N:20")->Unit(benchmark::kMicrosecond);
 
-// The same cold start with IpmOptions::scale_mu0 (mu0 raised to the largest linear cost term).
-void BM_AircraftScaledMu0(benchmark::State& state) {
+// The same cold start without IpmOptions::scale_mu0 (mu0 = 1 instead of the largest linear cost
+// term; the default before 2026-12-13).
+void BM_AircraftUnscaledMu0(benchmark::State& state) {
   constexpr Dims dm = aircraft_dims(20);
   auto qp = std::make_unique<OcpQp<dm>>();
   fill_aircraft_qp(read_ocpqp_text(aircraft_qp_path()), *qp);
-  solve_repeatedly(state, *qp, true);
+  IpmOptions options;
+  options.scale_mu0 = false;
+  solve_repeatedly(state, *qp, options);
 }
-BENCHMARK(BM_AircraftScaledMu0)->Name("aircraft_scaled_mu0/N:20")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AircraftUnscaledMu0)->Name("aircraft_unscaled_mu0/N:20")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Aircraft<50>)->Name("aircraft/N:50")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Aircraft<100>)->Name("aircraft/N:100")->Unit(benchmark::kMicrosecond);
 

@@ -8,6 +8,7 @@
 // rows are zero), so each 4-column tile keeps its accumulators in registers and the compiler
 // vectorises the row loop completely (the role of BLASFEO's panel-major kernels, Frison et al.
 // 2018, with the sizes fixed instead of packed at run time).
+#include <cstring>
 #include <utility>
 
 namespace ocpgen::qp::kernel {
@@ -15,14 +16,52 @@ namespace ocpgen::qp::kernel {
 inline constexpr int kRowBlock = 8;  // doubles per 512-bit register
 inline constexpr int padded(int n) { return (n + kRowBlock - 1) / kRowBlock * kRowBlock; }
 
-// c[0:rows, 0:cols] (+)= a[0:rows, 0:depth] * b[0:depth, 0:cols], cols <= 4; b(l, j) is stored at
-// b[l + ldb j], or at b[j + ldb l] when b_transposed (b given by its transpose).
-template <int rows, int depth, int cols, int lda, int ldb, int ldc, bool b_transposed, bool add>
-inline void tile(const double* __restrict a, const double* __restrict b,
-                 double* __restrict c) noexcept {
+// c[0:rows, 0:cols] = (c0[0:rows, 0:cols] if add) + a[0:rows, 0:depth] * b[0:depth, 0:cols],
+// cols <= 4, rows a multiple of kRowBlock; b(l, j) is stored at b[l + ldb j], or at b[j + ldb l]
+// when b_transposed (b given by its transpose). c0 (leading dimension ldc0) may be c itself: it
+// is read before c is written.
+#if defined(__AVX512F__)
+// With 32 vector registers the accumulators are held as whole registers (GCC / Clang vector
+// extension): with plain arrays GCC zeroes a stack copy of them and splits 24 rows into 16 + 8.
+// Loads and stores go through memcpy (operands are not aligned); packs are passed by reference
+// only (by value they would change the ABI between targets).
+using Pack = double __attribute__((vector_size(kRowBlock * sizeof(double))));
+inline void load(Pack& v, const double* p) noexcept { std::memcpy(&v, p, sizeof v); }
+inline void store(double* p, const Pack& v) noexcept { std::memcpy(p, &v, sizeof v); }
+
+template <int rows, int depth, int cols, int lda, int ldb, int ldc, bool b_transposed, bool add,
+          int ldc0 = ldc>
+inline void tile(const double* __restrict a, const double* __restrict b, const double* c0,
+                 double* c) noexcept {
+  static_assert(rows % kRowBlock == 0, "rows must be padded to whole registers");
+  constexpr int R = rows / kRowBlock;
+  Pack acc[cols][R];
+  for (int j = 0; j < cols; ++j)
+    for (int r = 0; r < R; ++r) {
+      acc[j][r] = Pack{};
+      if (add) load(acc[j][r], c0 + kRowBlock * r + ldc0 * j);
+    }
+  for (int l = 0; l < depth; ++l) {
+    Pack al[R];
+    for (int r = 0; r < R; ++r) load(al[r], a + lda * l + kRowBlock * r);
+    for (int j = 0; j < cols; ++j) {
+      const double blj = b_transposed ? b[j + ldb * l] : b[l + ldb * j];
+      for (int r = 0; r < R; ++r) acc[j][r] += al[r] * blj;
+    }
+  }
+  for (int j = 0; j < cols; ++j)
+    for (int r = 0; r < R; ++r) store(c + kRowBlock * r + ldc * j, acc[j][r]);
+}
+#else
+// With 16 (or 8) vector registers the accumulators of a tile do not fit anyway; GCC's vectoriser
+// does better on plain loops than on register packs (AVX2: 1.45x slower with packs of 4).
+template <int rows, int depth, int cols, int lda, int ldb, int ldc, bool b_transposed, bool add,
+          int ldc0 = ldc>
+inline void tile(const double* __restrict a, const double* __restrict b, const double* c0,
+                 double* c) noexcept {
   double acc[cols][rows];
   for (int j = 0; j < cols; ++j)
-    for (int i = 0; i < rows; ++i) acc[j][i] = add ? c[i + ldc * j] : 0.0;
+    for (int i = 0; i < rows; ++i) acc[j][i] = add ? c0[i + ldc0 * j] : 0.0;
   for (int l = 0; l < depth; ++l) {
     const double* al = a + lda * l;
     double bl[cols];
@@ -35,31 +74,73 @@ inline void tile(const double* __restrict a, const double* __restrict b,
   for (int j = 0; j < cols; ++j)
     for (int i = 0; i < rows; ++i) c[i + ldc * j] = acc[j][i];
 }
+#endif
 
-// c (+)= a * b with a (rows x depth), b (depth x cols), c (rows x cols); rows a multiple of
-// kRowBlock. With `lower`, c is square in its top `cols` rows and only its lower triangle is
-// wanted: the tile of columns 4J..4J+3 starts at the register block holding row 4J (rows above
-// it are left as they were).
+// c = (c0 if add) + a * b with a (rows x depth), b (depth x cols), c (rows x cols); rows a
+// multiple of kRowBlock. With `lower`, c is square in its top `cols` rows and only its lower
+// triangle is wanted: the tile of columns 4J..4J+3 starts at the register block holding row 4J
+// (rows above it are not written).
 template <int rows, int depth, int cols, int lda, int ldb, int ldc, bool lower, bool b_transposed,
-          bool add>
-inline void gemm(const double* __restrict a, const double* __restrict b,
-                 double* __restrict c) noexcept {
+          bool add, int ldc0 = ldc>
+inline void gemm(const double* __restrict a, const double* __restrict b, const double* c0,
+                 double* c) noexcept {
   static_assert(rows % kRowBlock == 0, "rows must be padded to whole registers");
   [&]<int... J>(std::integer_sequence<int, J...>) {
     (tile<rows - (lower ? 4 * J / kRowBlock * kRowBlock : 0), depth,
-          (cols - 4 * J < 4 ? cols - 4 * J : 4), lda, ldb, ldc, b_transposed, add>(
+          (cols - 4 * J < 4 ? cols - 4 * J : 4), lda, ldb, ldc, b_transposed, add, ldc0>(
          a + (lower ? 4 * J / kRowBlock * kRowBlock : 0), b + (b_transposed ? 4 * J : ldb * 4 * J),
+         c0 + (lower ? 4 * J / kRowBlock * kRowBlock : 0) + ldc0 * 4 * J,
          c + (lower ? 4 * J / kRowBlock * kRowBlock : 0) + ldc * 4 * J),
      ...);
   }(std::make_integer_sequence<int, (cols + 3) / 4>{});
 }
 
-// y (+)= a x with a (rows x depth, leading dimension lda), rows a multiple of kRowBlock.
-template <int rows, int depth, int lda, bool add>
-inline void gemv(const double* __restrict a, const double* __restrict x,
-                 double* __restrict y) noexcept {
-  static_assert(rows % kRowBlock == 0, "rows must be padded to whole registers");
-  tile<rows, depth, 1, lda, depth, rows, false, add>(a, x, y);
+// c (+)= a * b in place.
+template <int rows, int depth, int cols, int lda, int ldb, int ldc, bool lower, bool b_transposed,
+          bool add>
+inline void gemm(const double* __restrict a, const double* __restrict b, double* c) noexcept {
+  gemm<rows, depth, cols, lda, ldb, ldc, lower, b_transposed, add>(a, b, c, c);
 }
+
+// y (+)= a x with a (rows x depth, leading dimension lda), rows a multiple of kRowBlock.
+#if defined(__AVX512F__)
+// With one column a tile would be one chain of dependent FMAs per register (bound by the FMA
+// latency, not its throughput): the depth is split over kChains independent partial sums.
+inline constexpr int kChains = 4;
+template <int rows, int depth, int lda, bool add>
+inline void gemv(const double* __restrict a, const double* __restrict x, double* y) noexcept {
+  static_assert(rows % kRowBlock == 0, "rows must be padded to whole registers");
+  static_assert(kChains == 4, "the partial sums are added as two pairs");
+  constexpr int R = rows / kRowBlock;
+  Pack acc[kChains][R] = {};
+  constexpr int whole = depth / kChains * kChains;
+  Pack al;
+  for (int l = 0; l < whole; l += kChains)
+    for (int s = 0; s < kChains; ++s)
+      for (int r = 0; r < R; ++r) {
+        load(al, a + lda * (l + s) + kRowBlock * r);
+        acc[s][r] += al * x[l + s];
+      }
+  for (int s = 0; s < depth - whole; ++s)
+    for (int r = 0; r < R; ++r) {
+      load(al, a + lda * (whole + s) + kRowBlock * r);
+      acc[s][r] += al * x[whole + s];
+    }
+  for (int r = 0; r < R; ++r) {
+    Pack sum = (acc[0][r] + acc[1][r]) + (acc[2][r] + acc[3][r]);
+    if (add) {
+      load(al, y + kRowBlock * r);
+      sum += al;
+    }
+    store(y + kRowBlock * r, sum);
+  }
+}
+#else
+template <int rows, int depth, int lda, bool add>
+inline void gemv(const double* __restrict a, const double* __restrict x, double* y) noexcept {
+  static_assert(rows % kRowBlock == 0, "rows must be padded to whole registers");
+  tile<rows, depth, 1, lda, depth, rows, false, add>(a, x, y, y);
+}
+#endif
 
 }  // namespace ocpgen::qp::kernel

@@ -33,10 +33,11 @@ struct IpmOptions {
   double mu0 = 1.0;                // cold start: initial complementarity lam .* t
   // cold start: mu0 raised to the largest linear cost coefficient (|q|, |r|, |zl|, |zu|), so
   // that the first multipliers lam = mu0 / t are of the size the stationarity conditions ask for
-  // (aircraft_N20: 10 iterations instead of 15). Off by default: on two random QPs of
-  // tests/qp/ipopt_comparison_test.cpp it stops, at the same tolerances, at a point further from
-  // Ipopt's (duals 1e-4 apart, objective 5e-8 relative on a degenerate one).
-  bool scale_mu0 = false;
+  // (aircraft_N20: 10 iterations instead of 15)
+  bool scale_mu0 = true;
+  // smallest fraction tau of the step to the boundary; the step uses max(tau, 1 - mu) (Waechter &
+  // Biegler 2006, eq. 8), so the last iterations land on the complementarity target instead of
+  // 0.5 % of the way back from it (which left duals of nearly active rows 1e-4 off with scale_mu0)
   double fraction_to_boundary = 0.995;
   double infeasibility_dual_bound = 1e10;  // multipliers beyond this: declared infeasible
   // Primal infeasibility certificate (RiccatiIpm::infeasibility_certified): infeasible once
@@ -81,6 +82,9 @@ class RiccatiIpm {
   using VecC = Vec<nc>;
   using VecCN = Vec<ncN>;
   using VecZ = Vec<nz>;
+  static constexpr int nj = nx + dm.ng;  // rows of J = [B A; D C]: dynamics, then general rows
+  static constexpr int njp = kernel::padded(nj);
+  using VecJ = Vec<njp>;
 
   static bool data_finite(const OcpQp<dm>& qp) noexcept;
   static void make_safe(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexcept;
@@ -88,12 +92,15 @@ class RiccatiIpm {
   bool load(const OcpQp<dm>& qp) noexcept;
   double linear_cost_scale(const OcpQp<dm>& qp) const noexcept;
   void start(const OcpQp<dm>& qp, const OcpQpSolution<dm>& sol) noexcept;
+  VecJ stage_product(int k, const VecU& u, const VecX& x) const noexcept;
+  VecC stage_rows(const OcpQp<dm>& qp, int k, const VecX& x, const VecU& u,
+                  const VecJ& Jz) const noexcept;
   VecC stage_rows(const OcpQp<dm>& qp, int k, const VecX& x, const VecU& u) const noexcept;
   VecCN terminal_rows(const OcpQp<dm>& qp, const VecX& x) const noexcept;
   void evaluate_residuals(const OcpQp<dm>& qp) noexcept;
   bool infeasibility_certified(const OcpQp<dm>& qp) const noexcept;
   void build_gradients(const OcpQp<dm>& qp) noexcept;
-  void add_stage_weights(const OcpQp<dm>& qp, int k, Mat<nzp, nz>& H) const noexcept;
+  void add_box_weights(const OcpQp<dm>& qp, int k, Mat<nzp, nz>& H) const noexcept;
   bool factorise(const OcpQp<dm>& qp) noexcept;
   void solve_newton(const OcpQp<dm>& qp) noexcept;
   double max_step() const noexcept;
@@ -108,10 +115,15 @@ class RiccatiIpm {
   double data_size_ = 1.0;         // max(1, |x0|, |b|, finite bounds), set by load
   double ray_residual_ = 0.0;      // l1 norm of J' y in (u, x) at the iterate (evaluate_residuals)
   // stage data stacked in z = [u; x] (copied by load): one product per Riccati step instead of
-  // one per block; RSQ = [R S; S' Q], BAt = [B A]' and DCt = [D C]' with rows padded to nzp
-  std::array<Mat<nz, nz>, N> RSQ_;
-  std::array<Mat<nzp, nx>, N> BAt_;
-  std::array<Mat<nzp, dm.ng>, N> DCt_;
+  // one per block; RSQ = [R S; S' Q] and Jt = [B A; D C]' = [BAt DCt], rows padded to nzp (zero);
+  // J = [B A; D C] itself (rows padded to njp) for the products J z: one register-blocked
+  // product instead of nx + ng dot products
+  static constexpr int nxg = nxp > nj ? nxp : nj;  // rows of [P [B A]; diag(w) [D C]]
+  std::array<Mat<nzp, nz>, N> RSQ_;
+  std::array<Mat<nzp, nj>, N> Jt_;
+  std::array<Mat<njp, nz>, N> J_;
+  const double* BAt(int k) const noexcept { return Jt_[k].data(); }
+  const double* DCt(int k) const noexcept { return Jt_[k].data() + nzp * nx; }
   // iterate (x_[0] = x0 throughout)
   std::array<VecX, N + 1> x_;
   std::array<VecU, N> u_;

@@ -13,6 +13,12 @@ template <class V>
 bool no_nan(const V& v) noexcept {
   return !v.hasNaN();
 }
+// x * 0 is 0 for finite x and NaN for +-inf and NaN: one vectorised sum instead of Eigen's
+// allFinite, which tests entry by entry (data_finite reads all the QP data on every solve).
+template <class V>
+bool finite(const V& v) noexcept {
+  return !std::isnan((v.array() * 0.0).sum());
+}
 template <class V>
 bool indices_in(const V& idx, int n) noexcept {
   for (int i = 0; i < idx.size(); ++i)
@@ -23,18 +29,19 @@ bool indices_in(const V& idx, int n) noexcept {
 
 template <Dims dm>
 bool RiccatiIpm<dm>::data_finite(const OcpQp<dm>& qp) noexcept {
-  bool ok = qp.x0.allFinite() && qp.Q[N].allFinite() && qp.q[N].allFinite() && qp.CN.allFinite() &&
-            detail::no_nan(qp.lgN) && detail::no_nan(qp.ugN) && qp.ZlN.allFinite() &&
-            qp.ZuN.allFinite() && qp.zlN.allFinite() && qp.zuN.allFinite();
+  using detail::finite;
+  using detail::no_nan;
+  bool ok = finite(qp.x0) && finite(qp.Q[N]) && finite(qp.q[N]) && finite(qp.CN) &&
+            no_nan(qp.lgN) && no_nan(qp.ugN) && finite(qp.ZlN) && finite(qp.ZuN) &&
+            finite(qp.zlN) && finite(qp.zuN);
   for (int k = 0; k < N; ++k)
-    ok = ok && qp.A[k].allFinite() && qp.B[k].allFinite() && qp.b[k].allFinite() &&
-         qp.Q[k].allFinite() && qp.S[k].allFinite() && qp.R[k].allFinite() &&
-         qp.q[k].allFinite() && qp.r[k].allFinite() && detail::no_nan(qp.lbu[k]) &&
-         detail::no_nan(qp.ubu[k]) && qp.C[k].allFinite() && qp.D[k].allFinite() &&
-         detail::no_nan(qp.lg[k]) && detail::no_nan(qp.ug[k]) && qp.Zl[k].allFinite() &&
-         qp.Zu[k].allFinite() && qp.zl[k].allFinite() && qp.zu[k].allFinite();
+    ok = ok && finite(qp.A[k]) && finite(qp.B[k]) && finite(qp.b[k]) && finite(qp.Q[k]) &&
+         finite(qp.S[k]) && finite(qp.R[k]) && finite(qp.q[k]) && finite(qp.r[k]) &&
+         no_nan(qp.lbu[k]) && no_nan(qp.ubu[k]) && finite(qp.C[k]) && finite(qp.D[k]) &&
+         no_nan(qp.lg[k]) && no_nan(qp.ug[k]) && finite(qp.Zl[k]) && finite(qp.Zu[k]) &&
+         finite(qp.zl[k]) && finite(qp.zu[k]);
   for (int k = 1; k <= N; ++k)
-    ok = ok && detail::no_nan(qp.lbx[k]) && detail::no_nan(qp.ubx[k]);
+    ok = ok && no_nan(qp.lbx[k]) && no_nan(qp.ubx[k]);
   return ok;
 }
 
@@ -92,15 +99,18 @@ template <Dims dm>
 bool RiccatiIpm<dm>::load(const OcpQp<dm>& qp) noexcept {
   bool consistent = true;
   for (int k = 0; k < N; ++k) {
-    RSQ_[k] << qp.R[k], qp.S[k], qp.S[k].transpose(), qp.Q[k];
-    BAt_[k].template bottomRows<nzp - nz>().setZero();
-    BAt_[k].template topRows<nu>() = qp.B[k].transpose();
-    BAt_[k].template middleRows<nx>(nu) = qp.A[k].transpose();
+    RSQ_[k].template bottomRows<nzp - nz>().setZero();
+    RSQ_[k].template topRows<nz>() << qp.R[k], qp.S[k], qp.S[k].transpose(), qp.Q[k];
+    auto& Jt = Jt_[k];
+    Jt.template bottomRows<nzp - nz>().setZero();
+    Jt.template topLeftCorner<nu, nx>() = qp.B[k].transpose();
+    Jt.template block<nx, nx>(nu, 0) = qp.A[k].transpose();
     if constexpr (dm.ng > 0) {
-      DCt_[k].template bottomRows<nzp - nz>().setZero();
-      DCt_[k].template topRows<nu>() = qp.D[k].transpose();
-      DCt_[k].template middleRows<nx>(nu) = qp.C[k].transpose();
+      Jt.template block<nu, dm.ng>(0, nx) = qp.D[k].transpose();
+      Jt.template block<nx, dm.ng>(nu, nx) = qp.C[k].transpose();
     }
+    J_[k].template bottomRows<njp - nj>().setZero();
+    J_[k].template topRows<nj>() = Jt.template topRows<nz>().transpose();
     VecC lower, upper, present = VecC::Ones();
     lower << qp.lbx[k], qp.lbu[k], qp.lg[k];
     upper << qp.ubx[k], qp.ubu[k], qp.ug[k];
@@ -129,31 +139,49 @@ bool RiccatiIpm<dm>::load(const OcpQp<dm>& qp) noexcept {
 
 template <Dims dm>
 double RiccatiIpm<dm>::linear_cost_scale(const OcpQp<dm>& qp) const noexcept {
+  // slack weights of absent sides (infinite bound) are left out: no multiplier ever sees them
   double s = qp.q[N].cwiseAbs().maxCoeff();
   if constexpr (dm.nsN > 0)
-    s = std::max({s, qp.zlN.cwiseAbs().maxCoeff(), qp.zuN.cwiseAbs().maxCoeff()});
+    s = std::max({s, ineqN_.msl.cwiseProduct(qp.zlN).cwiseAbs().maxCoeff(),
+                  ineqN_.msu.cwiseProduct(qp.zuN).cwiseAbs().maxCoeff()});
   for (int k = 0; k < N; ++k) {
     s = std::max(s, qp.r[k].cwiseAbs().maxCoeff());
     if (k > 0) s = std::max(s, qp.q[k].cwiseAbs().maxCoeff());  // q_0 multiplies the fixed x0
     if constexpr (dm.ns > 0)
-      s = std::max({s, qp.zl[k].cwiseAbs().maxCoeff(), qp.zu[k].cwiseAbs().maxCoeff()});
+      s = std::max({s, ineq_[k].msl.cwiseProduct(qp.zl[k]).cwiseAbs().maxCoeff(),
+                    ineq_[k].msu.cwiseProduct(qp.zu[k]).cwiseAbs().maxCoeff()});
   }
   return s;
+}
+
+// [B A; D C] [u; x]: the dynamics rows, then the general rows of stage k (padding rows 0)
+template <Dims dm>
+auto RiccatiIpm<dm>::stage_product(int k, const VecU& u, const VecX& x) const noexcept
+    -> VecJ {
+  VecZ z;
+  z << u, x;
+  VecJ Jz;
+  kernel::gemv<njp, nz, njp, false>(J_[k].data(), z.data(), Jz.data());
+  return Jz;
+}
+
+// The stacked rows [x[idxbx]; u[idxbu]; C x + D u] of stage k, given Jz = stage_product(k, u, x).
+template <Dims dm>
+typename RiccatiIpm<dm>::VecC RiccatiIpm<dm>::stage_rows(const OcpQp<dm>& qp, int k,
+                                                         const VecX& x, const VecU& u,
+                                                         const VecJ& Jz) const noexcept {
+  VecC c;
+  for (int i = 0; i < dm.nbx; ++i) c(i) = x(qp.idxbx[k](i));
+  for (int i = 0; i < dm.nbu; ++i) c(dm.nbx + i) = u(qp.idxbu[k](i));
+  if constexpr (dm.ng > 0) c.template tail<dm.ng>() = Jz.template segment<dm.ng>(nx);
+  return c;
 }
 
 template <Dims dm>
 typename RiccatiIpm<dm>::VecC RiccatiIpm<dm>::stage_rows(const OcpQp<dm>& qp, int k,
                                                          const VecX& x,
                                                          const VecU& u) const noexcept {
-  VecC c;
-  for (int i = 0; i < dm.nbx; ++i) c(i) = x(qp.idxbx[k](i));
-  for (int i = 0; i < dm.nbu; ++i) c(dm.nbx + i) = u(qp.idxbu[k](i));
-  if constexpr (dm.ng > 0) {
-    VecZ z;
-    z << u, x;
-    c.template tail<dm.ng>().noalias() = DCt_[k].template topRows<nz>().transpose().lazyProduct(z);
-  }
-  return c;
+  return stage_rows(qp, k, x, u, stage_product(k, u, x));
 }
 
 template <Dims dm>
@@ -206,10 +234,12 @@ void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
   for (int k = 0; k < N; ++k) {
     VecZ z;
     z << u_[k], x_[k];
-    ineq_[k].residuals(stage_rows(qp, k, x_[k], u_[k]));
-    e_[k] = x_[k + 1] - qp.b[k];
-    e_[k].noalias() -= BAt_[k].template topRows<nz>().transpose().lazyProduct(z);
-    f0_[k].noalias() = RSQ_[k].transpose().lazyProduct(z);  // RSQ is symmetric
+    const VecJ Jz = stage_product(k, u_[k], x_[k]);
+    ineq_[k].residuals(stage_rows(qp, k, x_[k], u_[k], Jz));
+    e_[k] = x_[k + 1] - qp.b[k] - Jz.template head<nx>();
+    Vec<nzp> RSQz;
+    kernel::gemv<nzp, nz, nzp, false>(RSQ_[k].data(), z.data(), RSQz.data());
+    f0_[k] = RSQz.template head<nz>();
     f0_[k].template head<nu>() += qp.r[k];
     f0_[k].template tail<nx>() += qp.q[k];
     eq = std::max(eq, e_[k].cwiseAbs().maxCoeff());
@@ -219,9 +249,9 @@ void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
     // Lagrangian gradient, with the multiplier part lam_u - lam_l as gamma before linearisation
     const VecC dual = ineq_[k].lamu - ineq_[k].laml;
     Vec<nzp> r;
-    kernel::gemv<nzp, nx, nzp, false>(BAt_[k].data(), pi_[k].data(), r.data());
+    kernel::gemv<nzp, nx, nzp, false>(BAt(k), pi_[k].data(), r.data());
     if constexpr (dm.ng > 0)
-      kernel::gemv<nzp, dm.ng, nzp, true>(DCt_[k].data(), dual.data() + dm.nbx + dm.nbu, r.data());
+      kernel::gemv<nzp, dm.ng, nzp, true>(DCt(k), dual.data() + dm.nbx + dm.nbu, r.data());
     for (int i = 0; i < dm.nbu; ++i) r(qp.idxbu[k](i)) += dual(dm.nbx + i);
     if (k > 0) {
       r.template segment<nx>(nu) -= pi_[k - 1];
@@ -303,7 +333,7 @@ void RiccatiIpm<dm>::build_gradients(const OcpQp<dm>& qp) noexcept {
     g_[k] = f0_[k];
     if constexpr (dm.ng > 0) {
       Vec<nzp> jg;
-      kernel::gemv<nzp, dm.ng, nzp, false>(DCt_[k].data(), g.data() + dm.nbx + dm.nbu, jg.data());
+      kernel::gemv<nzp, dm.ng, nzp, false>(DCt(k), g.data() + dm.nbx + dm.nbu, jg.data());
       g_[k] += jg.template head<nz>();
     }
     for (int i = 0; i < dm.nbu; ++i) g_[k](qp.idxbu[k](i)) += g(dm.nbx + i);
@@ -316,25 +346,20 @@ void RiccatiIpm<dm>::build_gradients(const OcpQp<dm>& qp) noexcept {
   for (int i = 0; i < dm.nbx; ++i) gN_(qp.idxbx[N](i)) += g(i);
 }
 
-// Barrier weights of stage k added to the lower triangle of its stacked Hessian: the general rows
-// as DC' diag(w) DC, the boxes as diagonal terms (no selection matrices).
+// Barrier weights of the boxes of stage k added to the diagonal of its stacked Hessian (no
+// selection matrices).
 template <Dims dm>
-void RiccatiIpm<dm>::add_stage_weights(const OcpQp<dm>& qp, int k, Mat<nzp, nz>& H) const noexcept {
+void RiccatiIpm<dm>::add_box_weights(const OcpQp<dm>& qp, int k, Mat<nzp, nz>& H) const noexcept {
   const auto& w = ineq_[k].w;
-  if constexpr (dm.ng > 0) {
-    Mat<nzp, dm.ng> WDCt;  // (diag(w) DC)'
-    WDCt.noalias() = DCt_[k] * w.template tail<dm.ng>().asDiagonal();
-    kernel::gemm<nzp, dm.ng, nz, nzp, nzp, nzp, true, true, true>(DCt_[k].data(), WDCt.data(),
-                                                                    H.data());
-  }
   for (int i = 0; i < dm.nbu; ++i) H(qp.idxbu[k](i), qp.idxbu[k](i)) += w(dm.nbx + i);
   if (k == 0) return;
   for (int i = 0; i < dm.nbx; ++i) H(nu + qp.idxbx[k](i), nu + qp.idxbx[k](i)) += w(i);
 }
 
 // Backward Riccati factorisation of the condensed Newton matrix (depends on the weights w only):
-// H = [R S; S' Q] + [B A]' P [B A] + barrier terms (lower triangle only), K = -H_uu^{-1} H_xu',
-// P = H_xx + H_xu K, mirrored to full storage for the next product.
+// H = [R S; S' Q] + [B A]' P [B A] + [D C]' diag(w) [D C] + box weights (lower triangle only),
+// the two products as one, Jt [P [B A]; diag(w) [D C]]; K = -H_uu^{-1} H_xu', P = H_xx + H_xu K,
+// mirrored to full storage for the next product.
 template <Dims dm>
 bool RiccatiIpm<dm>::factorise(const OcpQp<dm>& qp) noexcept {
   {
@@ -348,15 +373,22 @@ bool RiccatiIpm<dm>::factorise(const OcpQp<dm>& qp) noexcept {
     for (int i = 0; i < dm.nbx; ++i) P(qp.idxbx[N](i), qp.idxbx[N](i)) += w(i);
   }
   static_assert(nu + nxp <= nzp, "H_xu is read with nxp rows");
-  Mat<nxp, nz> PBA;  // P_{k+1} [B A]
+  // rows 0..nx-1: P_{k+1} [B A] (written with nxp rows: the padding rows of P are zero, and the
+  // rows beyond nx are overwritten by diag(w) [D C] next)
+  Mat<nxg, nz> PBA_WDC;
   Mat<nzp, nz> H = Mat<nzp, nz>::Zero();
   for (int k = N - 1; k >= 0; --k) {
-    kernel::gemm<nxp, nx, nz, nxp, nzp, nxp, false, true, false>(P_[k + 1].data(),
-                                                                 BAt_[k].data(), PBA.data());
-    H.template topRows<nz>() = RSQ_[k];
-    kernel::gemm<nzp, nx, nz, nzp, nxp, nzp, true, false, true>(BAt_[k].data(), PBA.data(),
-                                                                H.data());
-    add_stage_weights(qp, k, H);
+    kernel::gemm<nxp, nx, nz, nxp, nzp, nxg, false, true, false>(P_[k + 1].data(), BAt(k),
+                                                                 PBA_WDC.data());
+    if constexpr (dm.ng > 0) {
+      const auto wg = ineq_[k].w.template tail<dm.ng>();
+      for (int j = 0; j < nz; ++j)
+        PBA_WDC.col(j).template segment<dm.ng>(nx) =
+            wg.cwiseProduct(J_[k].col(j).template segment<dm.ng>(nx));
+    }
+    kernel::gemm<nzp, nj, nz, nzp, nxg, nzp, true, false, true, nzp>(
+        Jt_[k].data(), PBA_WDC.data(), RSQ_[k].data(), H.data());
+    add_box_weights(qp, k, H);
     Lr_[k] = H.template topLeftCorner<nu, nu>();
     if (!kernel::cholesky_in_place(Lr_[k])) return false;
     // K' = -H_xu H_uu^{-1}; rows nu .. nu + nxp of H: H_xu, then zero padding
@@ -364,9 +396,8 @@ bool RiccatiIpm<dm>::factorise(const OcpQp<dm>& qp) noexcept {
     kernel::cholesky_solve_right(Lr_[k], Kt_[k]);
     if (k == 0) break;
     Mat<nxp, nx>& P = P_[k];
-    P.template topRows<nx>() = H.template block<nx, nx>(nu, nu);
-    kernel::gemm<nxp, nu, nx, nzp, nxp, nxp, true, true, true>(H.data() + nu, Kt_[k].data(),
-                                                               P.data());
+    kernel::gemm<nxp, nu, nx, nzp, nxp, nxp, true, true, true, nzp>(
+        H.data() + nu, Kt_[k].data(), H.data() + nu + nzp * nu, P.data());
     for (int j = 1; j < nx; ++j)
       for (int i = 0; i < j; ++i) P(i, j) = P(j, i);
   }
@@ -385,7 +416,7 @@ void RiccatiIpm<dm>::solve_newton(const OcpQp<dm>& qp) noexcept {
     Vec<nxp> Pe;
     kernel::gemv<nxp, nx, nxp, false>(P_[k + 1].data(), e_[k].data(), Pe.data());
     v = p_[k + 1] - Pe.template head<nx>();
-    kernel::gemv<nzp, nx, nzp, false>(BAt_[k].data(), v.data(), gz.data());
+    kernel::gemv<nzp, nx, nzp, false>(BAt(k), v.data(), gz.data());
     gz.template head<nz>() += g_[k];
     const VecU rbar = gz.template head<nu>();
     kff_[k] = -rbar;
@@ -399,16 +430,14 @@ void RiccatiIpm<dm>::solve_newton(const OcpQp<dm>& qp) noexcept {
   for (int k = 0; k < N; ++k) {
     du_[k] = kff_[k];
     du_[k].noalias() += Kt_[k].template topRows<nx>().transpose().lazyProduct(dx_[k]);
-    VecZ dz;
-    dz << du_[k], dx_[k];
     // e_ is x_{k+1} - A x - B u - b, so the linearised dynamics give dx_{k+1} = A dx + B du - e
-    dx_[k + 1] = -e_[k];
-    dx_[k + 1].noalias() += BAt_[k].template topRows<nz>().transpose().lazyProduct(dz);
+    const VecJ Jdz = stage_product(k, du_[k], dx_[k]);
+    dx_[k + 1] = Jdz.template head<nx>() - e_[k];
+    ineq_[k].recover(stage_rows(qp, k, dx_[k], du_[k], Jdz));
     Vec<nxp> Pdx;
     kernel::gemv<nxp, nx, nxp, false>(P_[k + 1].data(), dx_[k + 1].data(), Pdx.data());
     pi_new_[k] = p_[k + 1] + Pdx.template head<nx>();
   }
-  for (int k = 0; k < N; ++k) ineq_[k].recover(stage_rows(qp, k, dx_[k], du_[k]));
   {
     VecCN dc;
     for (int i = 0; i < dm.nbx; ++i) dc(i) = dx_[N](qp.idxbx[N](i));
@@ -549,7 +578,7 @@ Status RiccatiIpm<dm>::solve(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexce
       status = Status::numerical_failure;
       break;
     }
-    take_step(std::min(1.0, tau * max_step()));
+    take_step(std::min(1.0, std::max(tau, 1.0 - mu) * max_step()));
     double dual = ineqN_.dual_max();
     for (const auto& in : ineq_) dual = std::max(dual, in.dual_max());
     if (dual > options_.infeasibility_dual_bound) {

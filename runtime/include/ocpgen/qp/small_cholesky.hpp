@@ -26,16 +26,19 @@ bool cholesky_in_place(Eigen::Matrix<double, n, n>& a) noexcept {
   return true;
 }
 
-// b <- (L L')^{-1} b
+// b <- (L L')^{-1} b. The reciprocal pivots come first: they do not depend on b, so the divisions
+// overlap instead of lying on the chain of dependent substitutions.
 template <int n>
 void cholesky_solve(const Eigen::Matrix<double, n, n>& L, Eigen::Matrix<double, n, 1>& b) noexcept {
+  double inv[n];
+  for (int i = 0; i < n; ++i) inv[i] = 1.0 / L(i, i);
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < i; ++j) b(i) -= L(i, j) * b(j);
-    b(i) /= L(i, i);
+    b(i) *= inv[i];
   }
   for (int i = n - 1; i >= 0; --i) {
     for (int j = i + 1; j < n; ++j) b(i) -= L(j, i) * b(j);
-    b(i) /= L(i, i);
+    b(i) *= inv[i];
   }
 }
 

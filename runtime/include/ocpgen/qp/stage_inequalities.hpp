@@ -285,10 +285,13 @@ struct StageInequalities {
   static double max_abs(const V& v) noexcept {
     return v.size() == 0 ? 0.0 : v.cwiseAbs().maxCoeff();
   }
+  // branch-free, so that it vectorises: a quotient for every entry, kept where dv < 0
   template <class V>
   static double ratio(const V& v, const V& dv, double a) noexcept {
-    for (int i = 0; i < v.size(); ++i)
-      if (dv(i) < 0.0) a = std::min(a, -v(i) / dv(i));
+    for (int i = 0; i < v.size(); ++i) {
+      const double q = -v(i) / dv(i);
+      a = dv(i) < 0.0 && q < a ? q : a;
+    }
     return a;
   }
 };
