@@ -3,7 +3,6 @@ target_link_libraries(bench_rti PRIVATE ocpgen::runtime benchmark::benchmark)
 target_include_directories(bench_rti PRIVATE ${PROJECT_SOURCE_DIR}/tests/integrators/models
                                              ${PROJECT_SOURCE_DIR}/tests/support)
 ocpgen_warnings(bench_rti)
-ocpgen_native_arch(bench_rti)
 # The generated aircraft (generated/aircraft), when it is in the tree.
 if(TARGET aircraft_solver)
   add_executable(bench_rti_aircraft rti_aircraft_bench.cpp)

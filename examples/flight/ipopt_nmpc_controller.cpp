@@ -29,11 +29,10 @@ ref::Guess<Model> reference_guess(const State& x, const Horizon& horizon) {
   return g;
 }
 
-// Newton steps with the finite-difference Hessian, as the acceptance tests (agreement.hpp).
+// Newton steps with the exact Hessian (the default for a generated model: docs/reference.md).
 ref::Options ipopt_options(double tol) {
   ref::Options o;
   o.tol = tol;
-  o.hessian = ref::Hessian::finite_difference;
   return o;
 }
 

@@ -44,9 +44,6 @@ struct RtiControllerOptions {
   int initial_sqp_iterations = 3;  // > 0: sqp(x0) with this many iterations before the first step
   int event_sqp_iterations = 10;   // > 0: the same when the horizon's obstacle flags change
   bool clear_obstacles_in_guess = true;  // before the event SQP: positions moved out of the balls
-  // The QP's cold-start barrier scaled to the gradient (IpmOptions::scale_mu0, docs/qp.md): on
-  // the four scenarios 11-13 QP iterations median instead of 15-26, the same flights.
-  bool qp_scale_mu0 = true;
 };
 
 namespace detail {
@@ -59,9 +56,7 @@ class RtiController final : public Controller {
  public:
   // `solver` must outlive the controller (a generated solver is large: its owner keeps it).
   RtiController(Solver& solver, std::string name, RtiControllerOptions options = {})
-      : solver_(solver), name_(std::move(name)), options_(options) {
-    solver_.qp_options().scale_mu0 = options.qp_scale_mu0;
-  }
+      : solver_(solver), name_(std::move(name)), options_(options) {}
 
   std::string name() const override { return name_; }
 

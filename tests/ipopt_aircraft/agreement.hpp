@@ -210,11 +210,11 @@ inline int count(const std::vector<Row>& rows, bool path_row, int index, Standin
   }));
 }
 
-// Ipopt settings of the acceptance tests: the finite-difference Hessian (Newton steps: converged
-// to tol 1e-10 in tens of iterations where L-BFGS takes hundreds on the aircraft).
+// Ipopt settings of the acceptance tests: the exact Hessian (Newton steps: converged to tol 1e-10
+// in tens of iterations where L-BFGS takes hundreds on the aircraft; docs/reference.md).
 inline ref::Options ipopt_options() {
   ref::Options o;
-  o.hessian = ref::Hessian::finite_difference;
+  o.hessian = ref::Hessian::exact;
   return o;
 }
 

@@ -13,6 +13,7 @@
 
 #include "agreement.hpp"
 #include "closed_loop.hpp"
+#include "hessian_agreement.hpp"
 #include "ocpgen_reference/converged_integration.hpp"
 #include "rti_controller.hpp"
 #include "runtime_data.hpp"
@@ -225,6 +226,51 @@ TEST_F(AircraftAgainstIpopt, DerivativeCheckerFindsNoErrorsAtTrimAndInABankedTur
     const ref::DerivativeCheck check = ref::check_derivatives<Model>(x0, data.p, at);
     EXPECT_EQ(check.errors, 0) << point.scenario.name << "\n" << check.log;
   }
+}
+
+// The same model functions, integrator and interval on 2 intervals: Ipopt's second-order checker
+// compares one Hessian per constraint row with differences of the Jacobian, so its cost grows like
+// N^3 (measured: 37 s at N = 4 on a loaded machine).
+struct ShortAircraft : Model {
+  static constexpr int N = 2;
+};
+
+template <class M>
+ref::Guess<M> first_nodes(const ref::Guess<Model>& g) {
+  return {{g.x.begin(), g.x.begin() + M::N + 1}, {g.u.begin(), g.u.begin() + M::N}};
+}
+
+// At trim on the straight reference (obstacles beside the path, as for the first-order check):
+// Ipopt's second-order checker accepts the exact Hessian (generated second derivatives and the
+// collocation's second-order adjoint, docs/reference.md) there and at the short problem's optimum,
+// and on the full horizon the exact Hessian equals central differences of the exact gradient.
+TEST_F(AircraftAgainstIpopt, ExactHessianPassesTheSecondOrderCheckerAndEqualsDifferences) {
+  const RuntimeData data = runtime_data_at(with_obstacles_near(straight_scenario(), {0.0, 0.0, 0.0}), 0.0);
+  State x0 = data.horizon[0].x_ref;
+  for (int i = idx::u1; i < Model::nx; ++i) x0[i] = trim().state[i];
+  const ref::Guess<Model> at = reference_guess(x0, data, trim());
+
+  const ref::Parameters<ShortAircraft> p_short(data.p.begin(), data.p.begin() + ShortAircraft::N + 1);
+  const ref::Guess<ShortAircraft> at_short = first_nodes<ShortAircraft>(at);
+  const auto optimum = ref::solve<ShortAircraft>(x0, p_short, at_short, agreement::ipopt_options());
+  ASSERT_TRUE(optimum.converged) << optimum.status_name;
+  ref::DerivativeTest test;
+  test.radius = 1e-3;
+  test.second_order = true;
+  test.hessian = ref::Hessian::exact;
+  for (const ref::Guess<ShortAircraft>& point : {at_short, ref::Guess<ShortAircraft>{optimum.x, optimum.u}}) {
+    const ref::DerivativeCheck check = ref::check_derivatives<ShortAircraft>(x0, p_short, point, test);
+    EXPECT_EQ(check.errors, 0) << check.log;
+    EXPECT_NE(check.log.find("for second derivatives"), std::string::npos) << check.log;
+  }
+
+  const auto full = ref::solve<Model>(x0, data.p, at, agreement::ipopt_options());
+  ASSERT_TRUE(full.converged) << full.status_name;
+  double largest = hessian_agreement::relative_difference<Model>(x0, data.p, full.w, 1.0, full.lambda);
+  const auto [w, lambda] = hessian_agreement::random_point<Model>(full.w, 1, 1e-2, 10.0);
+  largest = std::max(largest, hessian_agreement::relative_difference<Model>(x0, data.p, w, 0.5, lambda));
+  std::printf("aircraft: largest relative difference exact - finite differences %.2e\n", largest);
+  EXPECT_LT(largest, 1e-6);
 }
 
 TEST_F(AircraftAgainstIpopt, StraightFlightFromAPerturbedTrim) {
