@@ -104,7 +104,7 @@ std::string to_markdown(const Comparison& c) {
                     c.max_du_time[3]);
   const IpoptFigures& s = c.solves;
   md += fmt::format(
-      "Ipopt (finite-difference Hessian, tol 1e-10), start `{}`: first step (cold) {} iterations {:.3g} s CPU; "
+      "Ipopt (exact Hessian, tol 1e-10), start `{}`: first step (cold) {} iterations {:.3g} s CPU; "
       "other steps median / max {} / {} iterations, {:.3g} / {:.3g} s CPU; {} of {} steps not converged, {} "
       "retried cold{}.\n",
       s.start, s.first_iterations, s.first_cpu, s.later_iterations.median, s.later_iterations.max, s.later_cpu.median,
