@@ -44,10 +44,7 @@ struct Pendulum {
   }
   static void ode_forward(const double* x, const double* u, const double* p, const double* S,
                           double* f, double* dS) noexcept {
-    std::array<double, nx * nx> Jx;
-    std::array<double, nx * nu> Ju;
-    ode_jacobian(x, u, p, f, Jx.data(), Ju.data());
-    ocpgen::testing::forward_from_jacobian<nx, nu>(Jx.data(), Ju.data(), S, dS);
+    ocpgen::testing::forward_through_jacobian<Pendulum>(x, u, p, S, f, dS);
   }
 
   static void stage_residual(const double* x, const double* u, const double* p, double* r,
