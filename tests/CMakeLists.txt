@@ -18,6 +18,24 @@ add_library(ocpgen_allocation_counter STATIC support/allocation_counter.cpp)
 target_include_directories(ocpgen_allocation_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 ocpgen_warnings(ocpgen_allocation_counter)
 
+# The cart-pole of models/cartpole.ocp, generated once at build time for the tests that solve it
+# (tests/ipopt: the exact Hessian; tests/ipopt_aircraft: the SQP agreements): they link
+# ocpgen_test_cartpole for its folder (tests/support/cartpole_cases.hpp sets it up).
+if(TARGET ocpgen)
+  set(cartpole_dir ${CMAKE_CURRENT_BINARY_DIR}/cartpole)
+  set(cartpole_files ${cartpole_dir}/cartpole_model.hpp ${cartpole_dir}/cartpole_solver.hpp
+                     ${cartpole_dir}/cartpole_reference.cpp)
+  add_custom_command(
+    OUTPUT ${cartpole_files}
+    COMMAND ocpgen generate ${PROJECT_SOURCE_DIR}/models/cartpole.ocp -o ${cartpole_dir}
+    DEPENDS ocpgen ${PROJECT_SOURCE_DIR}/models/cartpole.ocp
+    COMMENT "Generating the cart-pole solver for the tests")
+  add_custom_target(ocpgen_cartpole_generated DEPENDS ${cartpole_files})
+  add_library(ocpgen_test_cartpole INTERFACE)
+  target_include_directories(ocpgen_test_cartpole INTERFACE ${cartpole_dir})
+  add_dependencies(ocpgen_test_cartpole ocpgen_cartpole_generated)
+endif()
+
 foreach(unit expr ad emit qp model cli integrators rti generated ipopt ipopt_aircraft sim)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${unit}/CMakeLists.txt)
     add_subdirectory(${unit})

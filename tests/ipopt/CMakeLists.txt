@@ -12,19 +12,8 @@ target_include_directories(pendulum_reference PRIVATE ${PROJECT_SOURCE_DIR}/test
 ocpgen_warnings(pendulum_reference)
 add_dependencies(ipopt_solve_main_test pendulum_reference)
 
-# The cart-pole of models/cartpole.ocp, generated here with its second derivatives, for the exact
-# Hessian (tests/ipopt_aircraft generates its own copy for the agreement tests).
-if(TARGET ocpgen)
-  set(cartpole_dir ${CMAKE_CURRENT_BINARY_DIR}/cartpole)
-  set(cartpole_files ${cartpole_dir}/cartpole_model.hpp ${cartpole_dir}/cartpole_solver.hpp
-                     ${cartpole_dir}/cartpole_reference.cpp)
-  add_custom_command(
-    OUTPUT ${cartpole_files}
-    COMMAND ocpgen generate ${PROJECT_SOURCE_DIR}/models/cartpole.ocp -o ${cartpole_dir}
-    DEPENDS ocpgen ${PROJECT_SOURCE_DIR}/models/cartpole.ocp
-    COMMENT "Generating the cart-pole solver for the exact Hessian tests")
-  add_custom_target(ipopt_cartpole_generated DEPENDS ${cartpole_files})
-  ocpgen_add_test(ipopt_cartpole_hessian_test SOURCES cartpole_hessian_test.cpp LIBS ocpgen_reference)
-  target_include_directories(ipopt_cartpole_hessian_test PRIVATE ${cartpole_dir})
-  add_dependencies(ipopt_cartpole_hessian_test ipopt_cartpole_generated)
+# The generated cart-pole (tests/CMakeLists.txt), for the exact Hessian of a generated model.
+if(TARGET ocpgen_test_cartpole)
+  ocpgen_add_test(ipopt_cartpole_hessian_test SOURCES cartpole_hessian_test.cpp
+                  LIBS ocpgen_reference ocpgen_test_cartpole)
 endif()

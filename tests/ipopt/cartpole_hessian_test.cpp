@@ -10,6 +10,7 @@
 #include <memory>
 #include <ocpgen_reference/solve.hpp>
 
+#include "cartpole_cases.hpp"
 #include "hessian_agreement.hpp"
 
 namespace {
@@ -17,6 +18,8 @@ namespace {
 using Model = ::cartpole::Model;
 using State = std::array<double, Model::nx>;
 namespace ref = ocpgen::reference;
+using cartpole_cases::parameters;
+using cartpole_cases::straight_line_guess;
 
 static_assert(ocpgen::HasSecondDerivatives<Model>);
 
@@ -32,34 +35,12 @@ ref::Parameters<M> first_nodes(const ref::Parameters<Model>& p) {
   return ref::Parameters<M>(p.begin(), p.begin() + M::N + 1);
 }
 
-// The parameter vectors of a generated solver after `configure` has set them by name.
-template <class Configure>
-ref::Parameters<Model> parameters(Configure configure) {
-  auto solver = std::make_unique<::cartpole::Solver>();
-  configure(*solver);
-  ref::Parameters<Model> p(Model::N + 1);
-  for (int k = 0; k <= Model::N; ++k) p[k] = solver->parameters(k);
-  return p;
-}
-
 // Both obstacles active and close to the pole tip's path, so the tip rows are curved.
 ref::Parameters<Model> obstacles_near_the_tip() {
   return parameters([](::cartpole::Solver& s) {
     s.set_tip_obstacle_all({0.2, 0.8, 0.6, -0.5});
     s.set_tip_active_all({1.0, 1.0});
   });
-}
-
-// x_k moving linearly from x0 to the upright at the origin, u_k = 0.
-template <class M = Model>
-ref::Guess<M> straight_line_guess(const State& x0) {
-  ref::Guess<M> g = ref::constant_guess<M>(x0);
-  const State up{0.0, M_PI, 0.0, 0.0, 0.0};
-  for (int k = 0; k <= M::N; ++k) {
-    const double s = static_cast<double>(k) / M::N;
-    for (int i = 0; i < Model::nx; ++i) g.x[k][i] = (1.0 - s) * x0[i] + s * up[i];
-  }
-  return g;
 }
 
 ref::Options with(ref::Hessian hessian) {

@@ -6,17 +6,7 @@ if(TARGET aircraft_solver AND TARGET flight_sim_lib)
                   LIBS aircraft_solver flight_sim_lib ocpgen_reference)
 endif()
 
-if(TARGET ocpgen)
-  set(cartpole_dir ${CMAKE_CURRENT_BINARY_DIR}/cartpole)
-  set(cartpole_files ${cartpole_dir}/cartpole_model.hpp ${cartpole_dir}/cartpole_solver.hpp
-                     ${cartpole_dir}/cartpole_reference.cpp)
-  add_custom_command(
-    OUTPUT ${cartpole_files}
-    COMMAND ocpgen generate ${PROJECT_SOURCE_DIR}/models/cartpole.ocp -o ${cartpole_dir}
-    DEPENDS ocpgen ${PROJECT_SOURCE_DIR}/models/cartpole.ocp
-    COMMENT "Generating the cart-pole solver")
-  add_custom_target(cartpole_generated DEPENDS ${cartpole_files})
-  ocpgen_add_test(ipopt_cartpole_test SOURCES cartpole_agreement_test.cpp LIBS ocpgen_reference)
-  target_include_directories(ipopt_cartpole_test PRIVATE ${cartpole_dir})
-  add_dependencies(ipopt_cartpole_test cartpole_generated)
+if(TARGET ocpgen_test_cartpole)
+  ocpgen_add_test(ipopt_cartpole_test SOURCES cartpole_agreement_test.cpp
+                  LIBS ocpgen_reference ocpgen_test_cartpole)
 endif()

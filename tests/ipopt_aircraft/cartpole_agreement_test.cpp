@@ -13,40 +13,22 @@
 #include <ocpgen_reference/shifted_solution.hpp>
 
 #include "agreement.hpp"
+#include "cartpole_cases.hpp"
 
 namespace {
 
 using Model = ::cartpole::Model;
 using State = std::array<double, Model::nx>;
 namespace ref = ocpgen::reference;
+using cartpole_cases::parameters;
+using cartpole_cases::straight_line_guess;
 using agreement::Standing;
 
 // Row numbers of h in models/cartpole.ocp's order.
 constexpr int rail_right_row = 1, first_tip_row = 3;
 
-// The parameter vectors of a generated solver after `configure` has set them by name.
-template <class Configure>
-ref::Parameters<Model> parameters(Configure configure) {
-  auto solver = std::make_unique<::cartpole::Solver>();
-  configure(*solver);
-  ref::Parameters<Model> p(Model::N + 1);
-  for (int k = 0; k <= Model::N; ++k) p[k] = solver->parameters(k);
-  return p;
-}
-
 ref::Parameters<Model> nominal() {
   return parameters([](::cartpole::Solver&) {});
-}
-
-// x_k moving linearly from x0 to the upright at the origin, u_k = 0.
-ref::Guess<Model> straight_line_guess(const State& x0) {
-  ref::Guess<Model> g = ref::constant_guess<Model>(x0);
-  const State up{0.0, M_PI, 0.0, 0.0, 0.0};
-  for (int k = 0; k <= Model::N; ++k) {
-    const double s = static_cast<double>(k) / Model::N;
-    for (int i = 0; i < Model::nx; ++i) g.x[k][i] = (1.0 - s) * x0[i] + s * up[i];
-  }
-  return g;
 }
 
 struct Case {
