@@ -76,11 +76,7 @@ TEST(CartpoleExactHessian, EqualsFiniteDifferences) {
   const auto p = obstacles_near_the_tip();
   const auto optimum = ref::solve<Model>(hanging, p, straight_line_guess(hanging), with(ref::Hessian::exact));
   ASSERT_TRUE(optimum.converged) << optimum.status_name;
-  double largest = hessian_agreement::relative_difference<Model>(hanging, p, optimum.w, 1.0, optimum.lambda);
-  for (unsigned seed = 1; seed <= 3; ++seed) {
-    const auto [w, lambda] = hessian_agreement::random_point<Model>(optimum.w, seed, 0.5, 5.0);
-    largest = std::max(largest, hessian_agreement::relative_difference<Model>(hanging, p, w, 0.5, lambda));
-  }
+  const double largest = hessian_agreement::largest_relative_difference<Model>(hanging, p, optimum, 0.5, 5.0, 0.5);
   std::printf("largest relative difference exact - finite differences: %.2e\n", largest);
   EXPECT_LT(largest, 1e-7);
 }

@@ -33,12 +33,7 @@ void expect_exact_equals_finite_differences() {
   const auto params = ref::default_parameters<M>();
   const auto optimum = ref::solve<M>(x0, params, with(ref::Hessian::exact));
   ASSERT_TRUE(optimum.converged) << optimum.status_name;
-  // At the optimum with its multipliers, and at three random points with random multipliers.
-  double largest = hessian_agreement::relative_difference<M>(x0, params, optimum.w, 1.0, optimum.lambda);
-  for (unsigned seed = 1; seed <= 3; ++seed) {
-    const auto [w, lambda] = hessian_agreement::random_point<M>(optimum.w, seed, 0.3, 2.0);
-    largest = std::max(largest, hessian_agreement::relative_difference<M>(x0, params, w, 0.7, lambda));
-  }
+  const double largest = hessian_agreement::largest_relative_difference<M>(x0, params, optimum, 0.3, 2.0, 0.7);
   std::printf("largest relative difference exact - finite differences: %.2e\n", largest);
   EXPECT_LT(largest, 1e-7);
 }
