@@ -15,6 +15,7 @@
 #include "closed_loop.hpp"
 #include "hold_trim_controller.hpp"
 #include "nmpc_controller.hpp"
+#include "scenario_command_line.hpp"
 #include "scenario_file.hpp"
 #include "summary_report.hpp"
 #include "time_series_csv.hpp"
@@ -30,39 +31,29 @@ const std::vector<std::string> controllers{"nmpc", "hold-trim"};
 int main(int argc, char** argv) {
   CLI::App app{"Closed-loop flight scenarios of the aircraft NMPC (Gros, Quirynen, Diehl 2012)"};
   std::string scenario = "all";
-  std::filesystem::path scenarios_dir = "examples/scenarios";
-  std::filesystem::path out_dir = "out";
+  flight::ScenarioCommandLine command_line;
+  command_line.out_dir = "out";
   std::string controller_name = "nmpc";
-  std::optional<double> duration;
   int substeps = 10;
   double rel_tol = 1e-10;
   app.add_option("--scenario", scenario,
                  "uturn, flip, aileron-failure, obstacles, all, or the name of any "
                  "<scenarios-dir>/<name>.scn");
-  app.add_option("--scenarios-dir", scenarios_dir, "folder of the .scn files")
-      ->check(CLI::ExistingDirectory);
-  app.add_option("--out", out_dir, "output folder (created)");
+  flight::add_scenario_options(app, command_line);
   app.add_option("--controller", controller_name, "nmpc (the generated aircraft solver) or hold-trim (holds the initial trim controls)")
       ->check(CLI::IsMember(controllers));
-  app.add_option("--duration", duration, "fly this many seconds instead of the scenario's")
-      ->check(CLI::PositiveNumber);
   app.add_option("--substeps", substeps, "plant samples per 0.5 s sampling period")
       ->check(CLI::Range(1, 1000));
   app.add_option("--rel-tol", rel_tol, "plant integrator tolerance (relative and absolute)")
       ->check(CLI::Range(1e-14, 1e-8));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;  // CLI11 uses 100-127 for usage errors; ours is 2
-  }
+  if (const auto exit_code = flight::parse_or_exit_code(app, argc, argv)) return *exit_code;
 
   const std::vector<std::string> names =
       scenario == "all" ? paper_scenarios : std::vector<std::string>{scenario};
   try {
     std::vector<flight::ScenarioSummary> summaries;
     for (std::size_t n = 0; n < names.size(); ++n) {
-      const flight::Scenario sc = flight::load_scenario(scenarios_dir / (names[n] + ".scn"));
+      const flight::Scenario sc = flight::load_scenario(command_line.scenarios_dir / (names[n] + ".scn"));
       std::unique_ptr<flight::Controller> controller =
           controller_name == "nmpc"
               ? flight::make_nmpc_controller()
@@ -70,7 +61,7 @@ int main(int argc, char** argv) {
       flight::SimulationOptions options;
       options.plant.rel_tol = options.plant.abs_tol = rel_tol;
       options.substeps = substeps;
-      options.duration = duration;
+      options.duration = command_line.duration;
       // One line updated in place on a terminal; a line per quarter of the run in a log.
       const bool terminal = isatty(fileno(stderr));
       int quarters_shown = 0;
@@ -86,7 +77,7 @@ int main(int argc, char** argv) {
       };
       const flight::RunRecord run = flight::simulate(sc, *controller, options);
       if (terminal) std::fprintf(stderr, "\n");
-      const std::filesystem::path run_dir = out_dir / sc.name;
+      const std::filesystem::path run_dir = command_line.out_dir / sc.name;
       std::filesystem::create_directories(run_dir);
       flight::write_time_series_csv(run_dir / "time_series.csv", run);
       flight::write_run_json(run_dir / "run.json", sc, run);
@@ -98,10 +89,10 @@ int main(int argc, char** argv) {
                                [](const flight::CheckResult& c) { return c.passed; }),
                  s.checks.size(), (run_dir / "time_series.csv").string());
     }
-    flight::write_text(out_dir / "summary.md", flight::summary_markdown(summaries));
-    flight::write_text(out_dir / "summary.json", flight::summary_json(summaries));
-    fmt::print("summary: {} and {}\n", (out_dir / "summary.md").string(),
-               (out_dir / "summary.json").string());
+    flight::write_text(command_line.out_dir / "summary.md", flight::summary_markdown(summaries));
+    flight::write_text(command_line.out_dir / "summary.json", flight::summary_json(summaries));
+    fmt::print("summary: {} and {}\n", (command_line.out_dir / "summary.md").string(),
+               (command_line.out_dir / "summary.json").string());
   } catch (const flight::ScenarioError& e) {
     fmt::print(stderr, "{}\n", e.what());
     return 2;

@@ -15,6 +15,7 @@
 #include "comparison.hpp"
 #include "ipopt_nmpc_controller.hpp"
 #include "nmpc_controller.hpp"
+#include "scenario_command_line.hpp"
 #include "scenario_file.hpp"
 #include "stage_cost.hpp"
 #include "summary_report.hpp"
@@ -61,31 +62,22 @@ rti_vs_nmpc::Run fly(const flight::Scenario& scenario, flight::Controller& contr
 int main(int argc, char** argv) {
   CLI::App app{"The RTI controller against Ipopt solving the same OCP to convergence at every step"};
   std::string scenario = "uturn";
-  std::filesystem::path scenarios_dir = "examples/scenarios";
-  std::filesystem::path out_dir = "out/rti_vs_nmpc";
-  std::optional<double> duration;
+  flight::ScenarioCommandLine command_line;
+  command_line.out_dir = "out/rti_vs_nmpc";
   std::string start = "shifted-primal";
   const std::map<std::string, flight::IpoptStart> starts{{"cold", flight::IpoptStart::cold},
                                                          {"shifted-primal", flight::IpoptStart::shifted_primal},
                                                          {"shifted-primal-dual",
                                                           flight::IpoptStart::shifted_primal_dual}};
   app.add_option("--scenario", scenario, "the name of <scenarios-dir>/<name>.scn");
-  app.add_option("--scenarios-dir", scenarios_dir, "folder of the .scn files")->check(CLI::ExistingDirectory);
-  app.add_option("--out", out_dir, "output folder (created)");
-  app.add_option("--duration", duration, "fly this many seconds instead of the scenario's")
-      ->check(CLI::PositiveNumber);
+  flight::add_scenario_options(app, command_line);
   app.add_option("--ipopt-start", start, "cold, shifted-primal or shifted-primal-dual: each later Ipopt solve's start")
       ->check(CLI::IsMember({"cold", "shifted-primal", "shifted-primal-dual"}));
+  if (const auto exit_code = flight::parse_or_exit_code(app, argc, argv)) return *exit_code;
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
-  try {
-    const flight::Scenario sc = flight::load_scenario(scenarios_dir / (scenario + ".scn"));
+    const flight::Scenario sc = flight::load_scenario(command_line.scenarios_dir / (scenario + ".scn"));
     flight::SimulationOptions options;
-    options.duration = duration;
+    options.duration = command_line.duration;
     options.progress = [](double t, double total) { std::fprintf(stderr, "\r t = %5.1f / %.1f s", t, total); };
     rti_vs_nmpc::StageCostMeter meter;
 
@@ -99,9 +91,9 @@ int main(int argc, char** argv) {
     const rti_vs_nmpc::Comparison c =
         rti_vs_nmpc::compare(sc.name, options.duration.value_or(sc.duration), std::move(rti_run),
                              std::move(ipopt_run), rti_vs_nmpc::ipopt_figures(ipopt.solves(), start));
-    std::filesystem::create_directories(out_dir);
-    flight::write_text(out_dir / "rti_vs_nmpc.json", rti_vs_nmpc::to_json(c));
-    flight::write_text(out_dir / "rti_vs_nmpc.md", rti_vs_nmpc::to_markdown(c));
+    std::filesystem::create_directories(command_line.out_dir);
+    flight::write_text(command_line.out_dir / "rti_vs_nmpc.json", rti_vs_nmpc::to_json(c));
+    flight::write_text(command_line.out_dir / "rti_vs_nmpc.md", rti_vs_nmpc::to_markdown(c));
     fmt::print("{}", rti_vs_nmpc::to_markdown(c));
   } catch (const std::exception& e) {
     fmt::print(stderr, "rti_vs_nmpc: error: {}\n", e.what());
