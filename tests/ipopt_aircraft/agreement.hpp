@@ -218,14 +218,19 @@ inline ref::Options ipopt_options() {
   return o;
 }
 
+// The QP Hessian of the full SQP (ocpgen::RtiOptions): Gauss-Newton, plus the path rows'
+// curvature, or the Lagrangian's Hessian.
+enum class SqpHessian { gauss_newton, constraint_curvature, exact };
+
 // The full SQP from `guess` with the same parameters, to its default KKT tolerance 1e-8 (the
-// residual stalls near 3e-10 in double precision); Gauss-Newton unless `constraint_curvature`.
+// residual stalls near 3e-10 in double precision).
 template <ocpgen::OcpModel M>
 std::unique_ptr<ocpgen::RtiSolver<M>> sqp_from(const std::array<double, M::nx>& x0, const ref::Parameters<M>& p,
                                                const ref::Guess<M>& guess, ocpgen::Status& status,
-                                               bool constraint_curvature = false) {
+                                               SqpHessian hessian = SqpHessian::gauss_newton) {
   auto solver = std::make_unique<ocpgen::RtiSolver<M>>();
-  solver->options().sqp_constraint_curvature = constraint_curvature;
+  solver->options().sqp_constraint_curvature = hessian == SqpHessian::constraint_curvature;
+  solver->options().sqp_exact_hessian = hessian == SqpHessian::exact;
   for (int k = 0; k <= M::N; ++k) solver->parameters(k) = p[k];
   for (int k = 0; k <= M::N; ++k) solver->set_state_guess(k, guess.x[k]);
   for (int k = 0; k < M::N; ++k) solver->set_control_guess(k, guess.u[k]);

@@ -154,19 +154,21 @@ struct Outcome {
 };
 
 // Solves the case with Ipopt and SQP from the same guess and asserts the acceptance criteria.
-Outcome expect_sqp_reaches_ipopt(const Case& c, const char* label, bool constraint_curvature = false) {
+Outcome expect_sqp_reaches_ipopt(const Case& c, const char* label,
+                                 agreement::SqpHessian hessian = agreement::SqpHessian::gauss_newton,
+                                 const ref::Options& ipopt_options = agreement::ipopt_options()) {
   Outcome out;
-  out.ipopt = ref::solve<Model>(c.x0, c.p, c.guess, agreement::ipopt_options());
+  out.ipopt = ref::solve<Model>(c.x0, c.p, c.guess, ipopt_options);
   EXPECT_TRUE(out.ipopt.converged) << label << ": Ipopt " << out.ipopt.status_name;
   ocpgen::Status status{};
-  const auto sqp = agreement::sqp_from<Model>(c.x0, c.p, c.guess, status, constraint_curvature);
+  const auto sqp = agreement::sqp_from<Model>(c.x0, c.p, c.guess, status, hessian);
   EXPECT_EQ(status, ocpgen::Status::success)
       << label << ": SQP status " << static_cast<int>(status) << " after " << sqp->stats().sqp_iterations
       << " iterations, KKT residual " << sqp->stats().kkt_residual;
   const auto a = agreement::trajectory_of(out.ipopt);
   const auto b = agreement::trajectory_of(*sqp);
   const agreement::Comparison d = agreement::compare<Model>(a, b, c.p);
-  std::printf("%s: Ipopt %d iterations %.3f s CPU, f = %.12g; SQP %d iterations (%d with constraint curvature, "
+  std::printf("%s: Ipopt %d iterations %.3f s CPU, f = %.12g; SQP %d iterations (%d with curvature, "
               "%ld projected, %ld Gauss-Newton fallbacks), KKT %.2e; primal %.2e, objective %.2e, %d active rows, "
               "%zu differ\n",
               label, out.ipopt.iterations, out.ipopt.cpu_time, out.ipopt.objective, sqp->stats().sqp_iterations,
@@ -327,7 +329,8 @@ TEST_F(AircraftAgainstIpopt, UTurnWithEnvelopeRowsBeyondTheirLimits) {
 // agrees in 105 iterations, all but the first with the QP's indefinite node blocks projected
 // (rti_curvature.hpp).
 TEST_F(AircraftAgainstIpopt, UTurnOnItsEnvelopeLimitsWithTheConstraintCurvature) {
-  const Outcome out = expect_sqp_reaches_ipopt(uturn_case(7.0), "uturn at 7 s, constraint curvature", true);
+  const Outcome out = expect_sqp_reaches_ipopt(uturn_case(7.0), "uturn at 7 s, constraint curvature",
+                                               agreement::SqpHessian::constraint_curvature);
   EXPECT_GT(rows_at_a_limit(out.rows, first_envelope_row, envelope_rows), 0) << "no envelope row is on its limit";
 }
 
@@ -361,28 +364,34 @@ ref::Guess<Model> cleared_guess(ref::Guess<Model> g, const RuntimeData& data) {
 }
 
 // Even from that guess the NLP has several local minima (which side of which ball): measured,
-// both solvers converge, Ipopt to f = 10014.2 and the SQP (40 iterations) to f = 10199.4. So the
-// criteria are checked where each solver starts from the other's solution.
-// Disabled until it passes (docs/reference.md, "Open"): Ipopt started at the SQP's solution stays
-// there (objective 3e-12, same active set) but 1.4e-5 off in the primal; the SQP started at
-// Ipopt's optimum does not converge: two full steps (second-order corrections) take its KKT
-// residual from 1e-2 to 1.3e-3, then every line search backtracks to steps of 2e-6 to 1.5e-5 (KKT
-// 1.3e-3 after 200 iterations). Not the missing curvature: with the ball rows' curvature
-// (RtiOptions::sqp_constraint_curvature; node 4's block then has an eigenvalue -29, yet every QP
-// is solved without projection) the same happens at KKT 1.9e-3.
-TEST_F(AircraftAgainstIpopt, DISABLED_ObstacleOnThePath) {
+// both solvers converge, Ipopt to f = 10014.2 and the SQP to f = 10199.4. So the criteria are
+// checked where each solver starts from the other's solution. Two things make this case hard
+// (measured, docs/reference.md "The obstacle case"):
+// - The SQP uses the Lagrangian's Hessian (RtiOptions::sqp_exact_hessian). The obstacle's L1
+//   weight 1e4 makes the continuity multipliers large, and with Gauss-Newton (and with the path
+//   rows' curvature alone) the iteration started at Ipopt's optimum expands each step by 2.1-2.4:
+//   that optimum repels full steps, and the line search cannot resolve the decrease below them.
+// - Ipopt re-solves without its gradient-based scaling: f ~ 1e4 with gradients ~ 1e4 is scaled by
+//   ~1e-2, so tol 1e-10 leaves a nearly constant control (u[19][3], range below the 1e-3 floor)
+//   1.4e-8 off, 1.4e-5 by the criterion; unscaled 1.4e-10, 1.4e-7.
+TEST_F(AircraftAgainstIpopt, ObstacleOnThePath) {
   const flight::Scenario scenario = load("obstacles");
   const State x0 = trim_at_200m(trim());
   const RuntimeData data = runtime_data_at(scenario, 4.0);
   const ref::Guess<Model> guess = cleared_guess(flown_guess(x0, data.p, trim()), data);
   ocpgen::Status status{};
-  const auto sqp = agreement::sqp_from<Model>(x0, data.p, guess, status);
+  const auto sqp = agreement::sqp_from<Model>(x0, data.p, guess, status, agreement::SqpHessian::exact);
   ASSERT_EQ(status, ocpgen::Status::success) << "KKT residual " << sqp->stats().kkt_residual;
   const ref::Solution<Model> ipopt = ref::solve<Model>(x0, data.p, guess, agreement::ipopt_options());
   ASSERT_TRUE(ipopt.converged) << ipopt.status_name;
+  ref::Options unscaled = agreement::ipopt_options();
+  unscaled.strings["nlp_scaling_method"] = "none";
   const auto sqp_point = agreement::trajectory_of(*sqp);
-  const Outcome at_sqp = expect_sqp_reaches_ipopt({x0, data.p, {sqp_point.x, sqp_point.u}}, "obstacle, at the SQP's solution");
-  const Outcome at_ipopt = expect_sqp_reaches_ipopt({x0, data.p, {ipopt.x, ipopt.u}}, "obstacle, at Ipopt's solution");
+  const Outcome at_sqp = expect_sqp_reaches_ipopt({x0, data.p, {sqp_point.x, sqp_point.u}},
+                                                  "obstacle, at the SQP's solution",
+                                                  agreement::SqpHessian::exact, unscaled);
+  const Outcome at_ipopt = expect_sqp_reaches_ipopt({x0, data.p, {ipopt.x, ipopt.u}}, "obstacle, at Ipopt's solution",
+                                                    agreement::SqpHessian::exact, unscaled);
   for (const Outcome* out : {&at_sqp, &at_ipopt}) {
     int binding = rows_beyond(out->rows, first_obstacle_row, 3);
     for (int j = 0; j < 3; ++j) binding += agreement::count(out->rows, true, first_obstacle_row + j, Standing::at_lower);

@@ -1,4 +1,4 @@
-foreach(test lq sqp curvature failure closed_loop allocation)
+foreach(test lq sqp curvature exact_hessian failure closed_loop allocation)
   ocpgen_add_test(rti_${test}_test SOURCES ${test}_test.cpp LIBS ocpgen::runtime)
   target_include_directories(rti_${test}_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/integrators/models)
 endforeach()

@@ -25,6 +25,22 @@ struct RtiOptions {
   // the cart-pole obstacle case from the same guess to another local minimum than Ipopt's.
   bool rti_constraint_curvature = false;
   bool sqp_constraint_curvature = false;
+  // sqp() with the Lagrangian's Hessian: the path rows' curvature as above plus the residuals'
+  // second derivatives and the dynamics' d2(pi' Phi)/dz2 (central differences of the settled
+  // integrator's sensitivities: 2 (nx + nu) integrations per interval and iteration;
+  // rti_curvature.hpp). A QP that fails with it falls back as above (projected path-row
+  // curvature, then Gauss-Newton). Ignored unless the model has second derivatives. Off by
+  // default: an aircraft iteration costs ~15x Gauss-Newton's, and the cart-pole obstacle case
+  // goes to another local minimum with it; the aircraft obstacle case needs it (Gauss-Newton's
+  // iteration expands by 2.1 per step at Ipopt's optimum there; docs/reference.md).
+  bool sqp_exact_hessian = false;
+  // sqp() on the exact collocation map: every integration of its linearisation, merit and
+  // second-order correction repeated until x_next settles (rti_curvature.hpp, integrate_settled),
+  // instead of the RTI's one warm-started call. Implied by sqp_exact_hessian (whose differences
+  // need it). Off by default: the flight controller's short SQPs (3 iterations at the first step)
+  // are tuned on the single call; with settling the flip scenario's envelope check measured 1.038
+  // against its limit 1.02 (docs/rti.md, "SQP").
+  bool sqp_settle_integration = false;
   // Full SQP (sqp()): stop when the KKT residual is below the tolerance.
   double sqp_tolerance = 1e-8;
   int sqp_max_iterations = 50;

@@ -1,6 +1,13 @@
 #pragma once
 // RtiSolver::sqp: full SQP for verification, with the Gauss-Newton Hessian, optionally plus the
-// path rows' curvature (rti_curvature.hpp). Each iteration linearises, solves the QP and takes a
+// path rows' curvature or the whole Lagrangian's Hessian (rti_curvature.hpp). Optionally
+// (RtiOptions::sqp_settle_integration, implied by the Lagrangian Hessian) the NLP is the one with
+// the exact collocation map: before each linearisation, and in every merit evaluation, each
+// interval's integration is repeated until x_next settles (rti_detail::integrate_settled). With
+// one warm-started call, as the RTI makes, the aircraft's defects were off by ~1e-8 (L1) after a
+// trial step of 1e-3, and the L1 penalty (1.1e4 on the obstacle case) turned that into merit
+// changes of ~5e-4 against predicted decreases of 2e-7: the line search saw noise (measured,
+// docs/reference.md). Each iteration linearises, solves the QP and takes a
 // step of length alpha found by backtracking on the exact L1 penalty merit
 //   phi(w) = f(w) + sum soft penalties(w) + nu * (L1 norm of the violated hard constraints)
 // with the slacks eliminated at their optimal values, Armijo condition
@@ -91,10 +98,26 @@ Status RtiSolver<M>::sqp(const State& x0) noexcept {
   // U-turn's QPs stop with numerical_failure at 1e-10).
   const qp::IpmOptions qp_options_saved = ipm_.options();
   const qp::IpmOptions qp_options_tight = tightened(qp_options_saved);
+  const bool exact_hessian = options_.sqp_exact_hessian && HasSecondDerivatives<M>;
+  const bool settle = rti_detail::settles<M>(options_);
   double penalty = 0.0;
   Status s = Status::success;
   for (;;) {
-    s = prepare(options_.sqp_constraint_curvature);
+    // The linearisation's one collocation call then starts from settled stages: its defects and
+    // sensitivities are those of the collocation map the merit evaluates (a failure here leaves
+    // a cold warm start and prepare() reports it).
+    if (settle) {
+      if (cold_start_) {
+        for (auto& w : warm_) w.reset();
+        cold_start_ = false;
+      }
+      for (int k = 0; k < N; ++k) {
+        State x_end;
+        rti_detail::integrate_settled<M>(integrator_, warm_[k], x_[k].data(), u_[k].data(), p_[k].data(),
+                                         x_end.data());
+      }
+    }
+    s = prepare(options_.sqp_constraint_curvature || exact_hessian);
     if (s != Status::success) break;
     stats_.kkt_residual = kkt_residual(x0);
     if (stats_.kkt_residual <= options_.sqp_tolerance) break;
@@ -105,6 +128,14 @@ Status RtiSolver<M>::sqp(const State& x0) noexcept {
     if (options_.clock != nullptr && now() - start > options_.sqp_time_budget) {
       s = Status::deadline;
       break;
+    }
+    if (exact_hessian) {
+      if (rti_detail::add_model_curvature<M>(qp_, duals_, integrator_, warm_, x_, u_, p_)) {
+        curvature_in_qp_ = true;
+      } else {
+        use_gauss_newton_hessian();
+        ++stats_.curvature_fallbacks;
+      }
     }
     s = solve_sqp_qp(x0, qp_options_tight, qp_options_saved);
     if (!qp_usable(s)) break;
@@ -205,7 +236,7 @@ bool RtiSolver<M>::shift_qp_by_second_order_error() noexcept {
     const double* x = x_trial_[k].data();
     const double* u = u_trial_[k].data();
     const double* p = p_[k].data();
-    if (integrator_.integrate(warm_[k], x, u, p, x_end.data(), nullptr, nullptr) != Status::success)
+    if (rti_detail::integrate_for_sqp<M>(integrator_, warm_[k], x, u, p, x_end.data(), options_) != Status::success)
       return false;
     const qp::Vec<nx> linear = qp_.b[k] + qp_.A[k] * qp_solution_.x[k] + qp_.B[k] * qp_solution_.u[k] -
                                qp_solution_.x[k + 1];
@@ -249,8 +280,7 @@ double RtiSolver<M>::merit(const State& x0, double penalty, bool& ok) noexcept {
     const double* x = x_trial_[k].data();
     const double* u = u_trial_[k].data();
     const double* p = p_[k].data();
-    if (integrator_.integrate(warm_[k], x, u, p, x_end.data(), nullptr, nullptr) !=
-        Status::success) {
+    if (rti_detail::integrate_for_sqp<M>(integrator_, warm_[k], x, u, p, x_end.data(), options_) != Status::success) {
       ok = false;
       return std::numeric_limits<double>::infinity();
     }
