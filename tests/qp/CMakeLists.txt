@@ -2,7 +2,7 @@ ocpgen_add_test(qp_aircraft_test SOURCES aircraft_qp_test.cpp LIBS ocpgen::runti
 ocpgen_add_test(qp_ipopt_comparison_test SOURCES ipopt_comparison_test.cpp ipopt_qp.cpp
                 LIBS ocpgen::runtime PkgConfig::IPOPT)
 ocpgen_add_test(qp_failure_modes_test SOURCES failure_modes_test.cpp LIBS ocpgen::runtime)
-ocpgen_add_test(qp_rti_uturn_test SOURCES rti_uturn_qp_test.cpp ipopt_qp.cpp
+ocpgen_add_test(qp_aircraft_rti_test SOURCES aircraft_rti_qp_test.cpp ipopt_qp.cpp
                 LIBS ocpgen::runtime PkgConfig::IPOPT)
 ocpgen_add_test(qp_no_allocation_test SOURCES no_allocation_test.cpp
                 LIBS ocpgen::runtime ocpgen_allocation_counter)

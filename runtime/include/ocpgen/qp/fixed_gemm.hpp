@@ -5,7 +5,7 @@
 // Why not Eigen's products: at 22..26 rows Eigen takes its general GEMM path (packing, blocking
 // set-up per call) and its lazy product cannot vectorise row counts that are not a multiple of the
 // packet size. Here the operands keep rows padded to whole SIMD registers (`padded`, the padding
-// rows are zero), so each 4-column tile keeps its accumulators in registers and the compiler
+// rows are zero), so each column tile keeps its accumulators in registers and the compiler
 // vectorises the row loop completely (the role of BLASFEO's panel-major kernels, Frison et al.
 // 2018, with the sizes fixed instead of packed at run time).
 #include <cstring>
@@ -17,15 +17,21 @@ inline constexpr int kRowBlock = 8;  // doubles per 512-bit register
 inline constexpr int padded(int n) { return (n + kRowBlock - 1) / kRowBlock * kRowBlock; }
 
 // c[0:rows, 0:cols] = (c0[0:rows, 0:cols] if add) + a[0:rows, 0:depth] * b[0:depth, 0:cols],
-// cols <= 4, rows a multiple of kRowBlock; b(l, j) is stored at b[l + ldb j], or at b[j + ldb l]
-// when b_transposed (b given by its transpose). c0 (leading dimension ldc0) may be c itself: it
-// is read before c is written.
+// cols <= kColBlock, rows a multiple of kRowBlock; b(l, j) is stored at b[l + ldb j], or at
+// b[j + ldb l] when b_transposed (b given by its transpose). c0 (leading dimension ldc0) may be c
+// itself: it is read before c is written.
 #if defined(__AVX512F__)
 // With 32 vector registers the accumulators are held as whole registers (GCC / Clang vector
 // extension): with plain arrays GCC zeroes a stack copy of them and splits 24 rows into 16 + 8.
 // Loads and stores go through memcpy (operands are not aligned); packs are passed by reference
 // only (by value they would change the ABI between targets).
 using Pack = double __attribute__((vector_size(kRowBlock * sizeof(double))));
+// Columns per tile. With 8 columns a tile loads each register of `a` once per 8 FMAs (4: once per
+// 4, and the loads and broadcasts bounded the 4-column tiles at ~4.2 of the ~6.4 FMA/ns this core
+// sustains), and the tiles of a lower triangle start exactly at their diagonal register block.
+// Measured on the aircraft sizes: P [B A] ~380 -> ~285 ns, H ~530 -> ~390 ns; 6 columns (24
+// accumulators at 32 rows) was no faster than 8 (32 accumulators, a few spilled).
+inline constexpr int kColBlock = 8;
 inline void load(Pack& v, const double* p) noexcept { std::memcpy(&v, p, sizeof v); }
 inline void store(double* p, const Pack& v) noexcept { std::memcpy(p, &v, sizeof v); }
 
@@ -55,6 +61,7 @@ inline void tile(const double* __restrict a, const double* __restrict b, const d
 #else
 // With 16 (or 8) vector registers the accumulators of a tile do not fit anyway; GCC's vectoriser
 // does better on plain loops than on register packs (AVX2: 1.45x slower with packs of 4).
+inline constexpr int kColBlock = 4;
 template <int rows, int depth, int cols, int lda, int ldb, int ldc, bool b_transposed, bool add,
           int ldc0 = ldc>
 inline void tile(const double* __restrict a, const double* __restrict b, const double* c0,
@@ -78,21 +85,24 @@ inline void tile(const double* __restrict a, const double* __restrict b, const d
 
 // c = (c0 if add) + a * b with a (rows x depth), b (depth x cols), c (rows x cols); rows a
 // multiple of kRowBlock. With `lower`, c is square in its top `cols` rows and only its lower
-// triangle is wanted: the tile of columns 4J..4J+3 starts at the register block holding row 4J
-// (rows above it are not written).
+// triangle is wanted: the tile of columns W J .. W J + W - 1 (W = kColBlock, or 4) starts at
+// the register block holding row W J (rows above it are not written).
 template <int rows, int depth, int cols, int lda, int ldb, int ldc, bool lower, bool b_transposed,
           bool add, int ldc0 = ldc>
 inline void gemm(const double* __restrict a, const double* __restrict b, const double* c0,
                  double* c) noexcept {
   static_assert(rows % kRowBlock == 0, "rows must be padded to whole registers");
+  // 4 columns once 8 would need more than 32 accumulator registers (rows beyond 32: nx = 48 was
+  // 5 % slower with 8)
+  constexpr int W = rows / kRowBlock * kColBlock <= 32 ? kColBlock : 4;
   [&]<int... J>(std::integer_sequence<int, J...>) {
-    (tile<rows - (lower ? 4 * J / kRowBlock * kRowBlock : 0), depth,
-          (cols - 4 * J < 4 ? cols - 4 * J : 4), lda, ldb, ldc, b_transposed, add, ldc0>(
-         a + (lower ? 4 * J / kRowBlock * kRowBlock : 0), b + (b_transposed ? 4 * J : ldb * 4 * J),
-         c0 + (lower ? 4 * J / kRowBlock * kRowBlock : 0) + ldc0 * 4 * J,
-         c + (lower ? 4 * J / kRowBlock * kRowBlock : 0) + ldc * 4 * J),
+    (tile<rows - (lower ? W * J / kRowBlock * kRowBlock : 0), depth,
+          (cols - W * J < W ? cols - W * J : W), lda, ldb, ldc, b_transposed, add, ldc0>(
+         a + (lower ? W * J / kRowBlock * kRowBlock : 0), b + (b_transposed ? W * J : ldb * W * J),
+         c0 + (lower ? W * J / kRowBlock * kRowBlock : 0) + ldc0 * W * J,
+         c + (lower ? W * J / kRowBlock * kRowBlock : 0) + ldc * W * J),
      ...);
-  }(std::make_integer_sequence<int, (cols + 3) / 4>{});
+  }(std::make_integer_sequence<int, (cols + W - 1) / W>{});
 }
 
 // c (+)= a * b in place.

@@ -54,6 +54,7 @@ struct IpmStats {
   double res_ineq = 0.0;
   double res_comp = 0.0;
   double mu = 0.0;  // average complementarity at the returned point
+  int shifted_factorisations = 0;  // Riccati steps whose H_uu lost a pivot to rounding (small_cholesky.hpp)
   Status status = Status::success;
 };
 
@@ -64,9 +65,11 @@ class RiccatiIpm {
   static constexpr int nc = dm.nbx + dm.nbu + dm.ng;  // stacked rows of a stage k < N
   static constexpr int ncN = dm.nbx + dm.ngN;         // stacked rows of stage N
   static constexpr int nz = nu + nx;                  // stage variables z = [u; x]
-  // row counts padded to whole SIMD registers for the Riccati products (padding rows are zero);
-  // nzp also covers H_xu read with nxp rows from row nu
-  static constexpr int nxp = kernel::padded(nx), nzp = kernel::padded(nu + nxp);
+  // row counts padded to whole SIMD registers for the Riccati products (padding rows are zero).
+  // Matrices whose rows are indexed by z (RSQ, Jt, H) hold u in rows 0..nu-1 and x from row xo,
+  // the first register block after u: the x columns of H then start at whole register blocks
+  // (its lower-triangle tiles skip the zero rows) and H_xu, H_xx are read aligned.
+  static constexpr int nxp = kernel::padded(nx), xo = kernel::padded(nu), nzp = xo + nxp;
 
   // Solves qp. On success, max_iterations and infeasible (certificate or divergence) `sol` holds
   // the last iterate; on any other failure the last finite iterate, the warm start or zeros.
@@ -115,7 +118,8 @@ class RiccatiIpm {
   double data_size_ = 1.0;         // max(1, |x0|, |b|, finite bounds), set by load
   double ray_residual_ = 0.0;      // l1 norm of J' y in (u, x) at the iterate (evaluate_residuals)
   // stage data stacked in z = [u; x] (copied by load): one product per Riccati step instead of
-  // one per block; RSQ = [R S; S' Q] and Jt = [B A; D C]' = [BAt DCt], rows padded to nzp (zero);
+  // one per block; RSQ = [R S; S' Q] and Jt = [B A; D C]' = [BAt DCt], rows in the layout of nzp
+  // (x from row xo, the other rows zero);
   // J = [B A; D C] itself (rows padded to njp) for the products J z: one register-blocked
   // product instead of nx + ng dot products
   static constexpr int nxg = nxp > nj ? nxp : nj;  // rows of [P [B A]; diag(w) [D C]]

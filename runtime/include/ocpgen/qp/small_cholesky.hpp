@@ -26,6 +26,27 @@ bool cholesky_in_place(Eigen::Matrix<double, n, n>& a) noexcept {
   return true;
 }
 
+// L L' = a + delta I for the smallest delta of 0, 1e-12 d, 1e-10 d, ..., 1e-6 d (d = max |a_jj|)
+// whose pivots are all positive; returns delta, or -1 if none is (a indefinite, or NaN). Why: near
+// an interior-point solution the barrier weights reach 1e10 and more, and the Riccati update
+// P = H_xx - H_xu H_uu^-1 H_ux loses that many digits to cancellation, so a reduced Hessian that
+// is positive definite in exact arithmetic can lose a pivot to rounding (measured on the aircraft
+// flip's first RTI QP, tests/qp/data: one 1e-12 relative shift at one stage, after which the IPM
+// converges in the iterations it takes without rounding trouble). The shifted matrix only changes
+// the Newton step; the convergence test is on the unshifted residuals.
+template <int n>
+double cholesky_shifted(const Eigen::Matrix<double, n, n>& a, Eigen::Matrix<double, n, n>& L) noexcept {
+  L = a;
+  if (cholesky_in_place(L)) return 0.0;
+  const double d = a.diagonal().cwiseAbs().maxCoeff();
+  for (double delta = 1e-12 * d; delta <= 1e-6 * d; delta *= 100.0) {
+    L = a;
+    L.diagonal().array() += delta;
+    if (cholesky_in_place(L)) return delta;
+  }
+  return -1.0;
+}
+
 // b <- (L L')^{-1} b. The reciprocal pivots come first: they do not depend on b, so the divisions
 // overlap instead of lying on the chain of dependent substitutions.
 template <int n>

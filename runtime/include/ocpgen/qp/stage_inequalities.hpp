@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <limits>
 
 namespace ocpgen::qp {
 
@@ -34,7 +35,11 @@ struct StageInequalities {
   VecC rgl, rgu;  // primal residuals g(z) - t
   VecS rsl, rsu;  // stationarity of the soft slacks
   VecC rcl, rcu, Wl, Wu, rhol, rhou;  // complementarity residual, lam/t, (rc + lam rg)/t
-  VecS rcsl, rcsu, Wsl, Wsu, rhosl, rhosu, dl, du;
+  VecS rcsl, rcsu, Wsl, Wsu, rhosl, rhosu;
+  // reciprocals of the slacks and of the soft-slack pivots, formed once by linearise: recover
+  // multiplies instead of dividing (recover: 45 -> 39 ns per aircraft stage)
+  VecC itl, itu;
+  VecS isl, isu, idl, idu;
   VecC w, gamma;
   // step and Mehrotra's second-order term dlam_aff .* dt_aff
   VecC dtl, dtu, dlaml, dlamu, corrl, corru;
@@ -74,11 +79,11 @@ struct StageInequalities {
   // Zeroes every iterate and workspace quantity, so that no value of an earlier (possibly failed)
   // solve can reach this one.
   void clear_workspace() noexcept {
-    for (VecC* v : {&tl, &tu, &laml, &lamu, &rgl, &rgu, &rcl, &rcu, &Wl, &Wu, &rhol, &rhou, &w,
-                    &gamma, &dtl, &dtu, &dlaml, &dlamu, &corrl, &corru})
+    for (VecC* v : {&tl, &tu, &laml, &lamu, &rgl, &rgu, &rcl, &rcu, &Wl, &Wu, &rhol, &rhou, &itl,
+                    &itu, &w, &gamma, &dtl, &dtu, &dlaml, &dlamu, &corrl, &corru})
       v->setZero();
     for (VecS* v : {&sl, &su, &lamsl, &lamsu, &rsl, &rsu, &rcsl, &rcsu, &Wsl, &Wsu, &rhosl, &rhosu,
-                    &dl, &du, &dsl, &dsu, &dlamsl, &dlamsu, &corrsl, &corrsu})
+                    &isl, &isu, &idl, &idu, &dsl, &dsu, &dlamsl, &dlamsu, &corrsl, &corrsu})
       v->setZero();
   }
 
@@ -185,24 +190,28 @@ struct StageInequalities {
       rcsl += msl.cwiseProduct(corrsl);
       rcsu += msu.cwiseProduct(corrsu);
     }
-    Wl = ml.cwiseProduct(laml.cwiseQuotient(tl));
-    Wu = mu.cwiseProduct(lamu.cwiseQuotient(tu));
-    Wsl = msl.cwiseProduct(lamsl.cwiseQuotient(sl));
-    Wsu = msu.cwiseProduct(lamsu.cwiseQuotient(su));
-    rhol = (rcl + laml.cwiseProduct(rgl)).cwiseQuotient(tl);
-    rhou = (rcu + lamu.cwiseProduct(rgu)).cwiseQuotient(tu);
-    rhosl = rcsl.cwiseQuotient(sl);
-    rhosu = rcsu.cwiseQuotient(su);
+    itl = tl.cwiseInverse();
+    itu = tu.cwiseInverse();
+    isl = sl.cwiseInverse();
+    isu = su.cwiseInverse();
+    Wl = ml.cwiseProduct(laml.cwiseProduct(itl));
+    Wu = mu.cwiseProduct(lamu.cwiseProduct(itu));
+    Wsl = msl.cwiseProduct(lamsl.cwiseProduct(isl));
+    Wsu = msu.cwiseProduct(lamsu.cwiseProduct(isu));
+    rhol = (rcl + laml.cwiseProduct(rgl)).cwiseProduct(itl);
+    rhou = (rcu + lamu.cwiseProduct(rgu)).cwiseProduct(itu);
+    rhosl = rcsl.cwiseProduct(isl);
+    rhosu = rcsu.cwiseProduct(isu);
     VecC wl = Wl, wu = Wu, hl = rhol, hu = rhou;
     for (int j = 0; j < ns; ++j) {
       const int i = row(j);
       // soft slack elimination: d sl = -(rsl + rhol + rhosl + Wl dc) / (Zl + Wl + Wsl)
-      dl(j) = Zl(j) + Wl(i) + Wsl(j) + (1.0 - msl(j));
-      du(j) = Zu(j) + Wu(i) + Wsu(j) + (1.0 - msu(j));
-      hl(i) -= msl(j) * Wl(i) * (rsl(j) + rhol(i) + rhosl(j)) / dl(j);
-      hu(i) -= msu(j) * Wu(i) * (rsu(j) + rhou(i) + rhosu(j)) / du(j);
-      wl(i) -= msl(j) * Wl(i) * Wl(i) / dl(j);
-      wu(i) -= msu(j) * Wu(i) * Wu(i) / du(j);
+      idl(j) = 1.0 / (Zl(j) + Wl(i) + Wsl(j) + (1.0 - msl(j)));
+      idu(j) = 1.0 / (Zu(j) + Wu(i) + Wsu(j) + (1.0 - msu(j)));
+      hl(i) -= msl(j) * Wl(i) * (rsl(j) + rhol(i) + rhosl(j)) * idl(j);
+      hu(i) -= msu(j) * Wu(i) * (rsu(j) + rhou(i) + rhosu(j)) * idu(j);
+      wl(i) -= msl(j) * Wl(i) * Wl(i) * idl(j);
+      wu(i) -= msu(j) * Wu(i) * Wu(i) * idu(j);
     }
     w = wl + wu;
     gamma = lamu - laml + hl - hu;
@@ -212,15 +221,15 @@ struct StageInequalities {
   void recover(const VecC& dc) noexcept {
     for (int j = 0; j < ns; ++j) {
       const int i = row(j);
-      dsl(j) = -msl(j) * (rsl(j) + rhol(i) + rhosl(j) + Wl(i) * dc(i)) / dl(j);
-      dsu(j) = -msu(j) * (rsu(j) + rhou(i) + rhosu(j) - Wu(i) * dc(i)) / du(j);
+      dsl(j) = -msl(j) * (rsl(j) + rhol(i) + rhosl(j) + Wl(i) * dc(i)) * idl(j);
+      dsu(j) = -msu(j) * (rsu(j) + rhou(i) + rhosu(j) - Wu(i) * dc(i)) * idu(j);
     }
     dtl = ml.cwiseProduct(dc + scatter(dsl) + rgl);
     dtu = mu.cwiseProduct(-dc + scatter(dsu) + rgu);
-    dlaml = -(rcl + laml.cwiseProduct(dtl)).cwiseQuotient(tl);
-    dlamu = -(rcu + lamu.cwiseProduct(dtu)).cwiseQuotient(tu);
-    dlamsl = -(rcsl + lamsl.cwiseProduct(dsl)).cwiseQuotient(sl);
-    dlamsu = -(rcsu + lamsu.cwiseProduct(dsu)).cwiseQuotient(su);
+    dlaml = -(rcl + laml.cwiseProduct(dtl)).cwiseProduct(itl);
+    dlamu = -(rcu + lamu.cwiseProduct(dtu)).cwiseProduct(itu);
+    dlamsl = -(rcsl + lamsl.cwiseProduct(dsl)).cwiseProduct(isl);
+    dlamsu = -(rcsu + lamsu.cwiseProduct(dsu)).cwiseProduct(isu);
   }
 
   // Largest alpha <= a_max keeping every t, lam, s positive (masked entries have zero steps).
@@ -285,14 +294,18 @@ struct StageInequalities {
   static double max_abs(const V& v) noexcept {
     return v.size() == 0 ? 0.0 : v.cwiseAbs().maxCoeff();
   }
-  // branch-free, so that it vectorises: a quotient for every entry, kept where dv < 0
+  // Largest alpha <= a with v + alpha dv > 0 for v > 0: 1 / max(-dv / v) when that largest rate
+  // is positive, as one vectorised division and max-reduction (a running minimum of -v / dv over
+  // the entries with dv < 0 is a chain of dependent selects: max_step 76 -> 30 ns per aircraft
+  // stage). Masked entries have dv = 0 and may have v = 0: the floor on v turns 0 / 0 into 0.
+  // The steps are finite here (RiccatiIpm::step_finite runs first).
   template <class V>
   static double ratio(const V& v, const V& dv, double a) noexcept {
-    for (int i = 0; i < v.size(); ++i) {
-      const double q = -v(i) / dv(i);
-      a = dv(i) < 0.0 && q < a ? q : a;
+    if constexpr (V::SizeAtCompileTime == 0) return a;
+    else {
+      const double m = (-dv.array() / v.array().max(std::numeric_limits<double>::min())).maxCoeff();
+      return m * a > 1.0 ? 1.0 / m : a;
     }
-    return a;
   }
 };
 
