@@ -4,10 +4,13 @@
 //
 // Per step, the unknowns are the stage derivatives K = (k_1..k_s) of the collocation equations
 //   G(K, x) = k_i - f(x + h sum_l a_il k_l, u) = 0,   dG/dK = I - h [a_il fx(X_i)]
-// (the "collocation matrix"). Newton uses a fixed number of simplified iterations
-// (M::newton_iterations) started from the previous call's stage values (cold: from K = 0). After
-// the iterations the collocation matrix is rebuilt at the final stages and factorised once; that
-// one LU gives the IFT sensitivities of this step,
+// (the "collocation matrix"). Simplified Newton runs at least M::newton_iterations iterations,
+// started from the previous call's stage values (cold: from K = 0 in the first step, from the
+// previous step's stages after it), and goes on until the distance to the solution predicted from
+// the observed contraction rate is below a tolerance (solve_stages below), so the result is the
+// collocation solution to that tolerance whatever the start: the call history moves x_next by no
+// more than the tolerance. After the iterations the collocation matrix is rebuilt at the final
+// stages and factorised once; that one LU gives the IFT sensitivities of this step,
 //   dK/d(x0,u) = (dG/dK)^-1 [fx(X_i) Sx, fx(X_i) Su + fu(X_i)],
 // and serves as the simplified-Newton matrix of the next step (Quirynen et al., "Autogenerating
 // microsecond solvers for nonlinear MPC", OCAM 2015, sec. 4). The first step of an interval
@@ -58,7 +61,7 @@ class Collocation {
   }
 
   // Sx (nx x nx) and Su (nx x nu) are column-major; pass nullptr for both to skip sensitivities.
-  // On a non-finite result, or a Newton iteration that does not contract, the status is
+  // On a non-finite result, or a Newton iteration that does not converge, the status is
   // numerical_failure and the warm start is dropped, so one bad call does not poison the next.
   Status integrate(WarmStart& warm, const double* x, const double* u, const double* p,
                    double* x_next, double* Sx, double* Su) noexcept {
@@ -68,32 +71,23 @@ class Collocation {
       S_.fill(0.0);
       for (int i = 0; i < nx; ++i) S_[i * nw + i] = 1.0;
     }
-    bool contracting = true;
+    bool converged = true;
+    newton_count_ = 0;
     for (int step = 0; step < steps; ++step) {
       double* K = warm.K.data() + step * nK;
       // Cold start from K = 0 (every stage point at x_k): the first simplified-Newton step is then
       // one linearly implicit step, which damps the stiff modes. K_i = f(x_k) puts the stages many
-      // roll time constants away and the iteration diverges (docs/integrators.md).
-      if (!warm.valid) std::fill(K, K + nK, 0.0);
-      if (step == 0) factorise_at(K, u, p);
-      double first = 0.0, last = 0.0;
-      for (int it = 0; it < M::newton_iterations; ++it) {
-        residual(K, u, p);
-        lu_.template solve_in_place<1>(dK_);
-        last = 0.0;
-        for (int j = 0; j < nK; ++j) {
-          const double d = dK_[unknown_[j]];
-          K[j] -= d;
-          last = std::max(last, std::abs(d));
+      // roll time constants away and the iteration diverges (docs/integrators.md). The later
+      // steps start from the stages of the step before, a far better guess on a smooth solution.
+      if (!warm.valid) {
+        if (step == 0) {
+          std::fill(K, K + nK, 0.0);
+        } else {
+          std::copy(K - nK, K, K);
         }
-        if (it == 0) first = last;
       }
-      double K_size = 0.0;
-      for (int j = 0; j < nK; ++j) K_size = std::max(K_size, std::abs(K[j]));
-      // A simplified Newton iteration that does not contract (e.g. started from a stale warm
-      // start far from the solution) gives a finite but wrong result: report it as a failure.
-      contracting = contracting && (M::newton_iterations == 1 || !(last > 0.5 * first) ||
-                                    last <= 1e-10 * (1.0 + K_size));
+      if (step == 0) factorise_at(K, u, p);
+      converged = converged && solve_stages(K, u, p);
       if (sens || step + 1 < steps) factorise_at(K, u, p);
       if (sens) sensitivity_step();
       for (int i = 0; i < s; ++i) {
@@ -101,7 +95,7 @@ class Collocation {
       }
     }
     for (int i = 0; i < nx; ++i) x_next[i] = xk_[i];
-    bool finite = contracting && all_finite(xk_.data(), nx) && all_finite(warm.K.data(), steps * nK);
+    bool finite = converged && all_finite(xk_.data(), nx) && all_finite(warm.K.data(), steps * nK);
     if (sens) {
       for (int c = 0; c < nx; ++c) {
         for (int r = 0; r < nx; ++r) Sx[r + c * nx] = S_[r * nw + c];
@@ -117,10 +111,87 @@ class Collocation {
 
   WarmStart& warm_start() noexcept { return warm_; }
 
+  // Simplified-Newton iterations of the last call, summed over its steps.
+  int newton_count() const noexcept { return newton_count_; }
+
+  // The Newton iteration stops when the predicted distance to the solution, in the largest stage
+  // derivative, is below newton_tolerance * (1 + max |K|); it fails after max_newton_iterations.
+  static constexpr double newton_tolerance = 1e-10;
+  static constexpr int max_newton_iterations = M::newton_iterations + 10;
+
  private:
   static constexpr double h = M::dt / steps;
   // unknown_[i * nx + r]: the row of the LU that holds stage i of state r.
   static constexpr std::array<int, nK> unknown_ = collocation_unknown_order<M, s>();
+
+  // Where entry k of fx at stage i goes in block (i, l) of the collocation matrix (column-major);
+  // with a compile-time pattern, a table.
+  static constexpr auto assembly_table_ = [] {
+    if constexpr (HasOdeJacobianPattern<M>) {
+      constexpr int count = static_cast<int>(M::ode_jacobian_x_row.size());
+      const auto column = stage_jacobian_detail::columns_of<count>(M::ode_jacobian_x_col_start);
+      std::array<int, s * s * count> index{};
+      for (int i = 0; i < s; ++i) {
+        for (int l = 0; l < s; ++l) {
+          for (int k = 0; k < count; ++k) {
+            index[(i * s + l) * count + k] =
+                unknown_[i * nx + M::ode_jacobian_x_row[k]] + unknown_[l * nx + column[k]] * nK;
+          }
+        }
+      }
+      return index;
+    } else {
+      return std::array<int, 1>{};
+    }
+  }();
+  static int assembly_index(const StageJacobian<M>& J, int i, int l, int k) noexcept {
+    if constexpr (HasOdeJacobianPattern<M>) {
+      return assembly_table_[(i * s + l) * J.x_count + k];
+    } else {
+      return unknown_[i * nx + J.x_row(k)] + unknown_[l * nx + J.x_col(k)] * nK;
+    }
+  }
+
+  // Simplified Newton on the collocation equations of one step, with the LU in lu_ (at the step's
+  // warm start or the previous step's stages). The stopping test is Hairer & Wanner's (Solving
+  // ODEs II, sec. IV.8, eqs. 8.10-8.13): with the contraction rate theta = |dK_k| / |dK_k-1|, the
+  // distance left to the solution is at most theta / (1 - theta) |dK_k|. A relative test on
+  // theta alone (say theta < 1/2) is wrong near the solution: there the LU of the previous step's
+  // stages contracts at 0.1 to 0.5 on the aircraft, and such a test rejects iterates that are
+  // already within 1e-8 of the solution (docs/integrators.md, "History dependence"). A slow rate
+  // (theta > 1/4) rebuilds the LU at the current stages once, after which convergence is fast.
+  bool solve_stages(double* K, const double* u, const double* p) noexcept {
+    double previous = 0.0;
+    bool refreshed = false;
+    for (int it = 0; it < max_newton_iterations; ++it) {
+      residual(K, u, p);
+      lu_.template solve_in_place<1>(dK_);
+      double step = 0.0, size = 0.0, sum = 0.0;  // the sum carries a NaN or Inf, max does not
+      for (int j = 0; j < nK; ++j) {
+        const double d = dK_[unknown_[j]];
+        K[j] -= d;
+        step = std::max(step, std::abs(d));
+        size = std::max(size, std::abs(K[j]));
+        sum += std::abs(d);
+      }
+      ++newton_count_;
+      if (!std::isfinite(sum)) return false;
+      const double tolerance = newton_tolerance * (1.0 + size);
+      const double theta = it > 0 ? step / previous : 1.0;
+      previous = step;
+      if (it + 1 < M::newton_iterations) continue;
+      const bool settled = theta < 1.0 && theta * step <= (1.0 - theta) * tolerance;
+      if (step <= tolerance || settled) return true;
+      if (it > 0 && theta > 0.25) {
+        if (refreshed && theta >= 1.0) return false;  // diverging with a fresh LU
+        if (!refreshed) {
+          factorise_at(K, u, p);
+          refreshed = true;
+        }
+      }
+    }
+    return false;
+  }
 
   // X_i = xk + h sum_l a_il k_l
   void stage_point(const double* K, int i) noexcept {
@@ -150,7 +221,7 @@ class Collocation {
       for (int l = 0; l < s; ++l) {
         const double coefficient = -h * tableau.A[i][l];
         for (int k = 0; k < J.x_count; ++k) {
-          a[unknown_[i * nx + J.x_row(k)] + unknown_[l * nx + J.x_col(k)] * nK] = coefficient * J.x_value(k);
+          a[assembly_index(J, i, l, k)] = coefficient * J.x_value(k);
         }
       }
     }
@@ -182,6 +253,7 @@ class Collocation {
   }
 
   WarmStart warm_;
+  int newton_count_ = 0;
   std::array<double, nx> xk_{}, Xi_{}, f_{};
   std::array<double, nx * nw> S_{};   // [Sx Su], row-major
   std::array<double, nK> dK_{};       // Newton residual, then step, in the LU's order

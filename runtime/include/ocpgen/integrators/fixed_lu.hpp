@@ -3,14 +3,15 @@
 // Right-looking outer-product elimination (Golub & Van Loan, Matrix Computations, 4th ed.,
 // Alg. 3.4.1) in LINPACK's layout (dgefa/dgesl): step k swaps rows k and p only right of column
 // k - 1, so each column of L stays where step k wrote it and the solve applies swap k just
-// before eliminating with column k. Zeros are skipped where they show up during elimination: a
-// zero in row k of U updates nothing, each rank-1 update runs only over the rows between the
-// first and last nonzero of its column of L, and the nonzeros of L (by column) and U (by row)
-// are listed as they are made, for the solves and for clearing the matrix. The pivots are those
-// of dense partial pivoting (the largest magnitude in the column, the first one on ties), so
-// results agree with a dense LU up to rounding. Right-hand sides are row-major (n x m), so one
-// row operation is one loop over m contiguous entries. A zero pivot is not an error here: the
-// solves then divide by zero and the caller's finiteness check reports it.
+// before eliminating with column k. Zeros are skipped where they show up during elimination: the
+// pivot search lists the nonzero rows of column k and the scaling visits these only, each rank-1
+// update runs over the rows between the first and last nonzero of its column of L, a zero in row
+// k of U updates nothing, and the nonzeros of L (by column) and U (by row) are kept as lists for
+// the solves. The pivots are those of dense partial pivoting (the largest magnitude in the
+// column, the first one on ties), so results agree with a dense LU up to rounding. Right-hand
+// sides are row-major (n x m), so one row operation is one loop over m contiguous entries. A zero
+// pivot is not an error here: the solves then divide by zero and the caller's finiteness check
+// reports it.
 #include <array>
 #include <cmath>
 #include <limits>
@@ -21,26 +22,27 @@ namespace ocpgen {
 template <int n>
 class FixedLu {
  public:
-  // The matrix to factorise, column-major: a[r + c * n]. clear() sets it to zero (touching only
-  // the nonzeros the last factorisation made); after factorise() it holds L and U.
+  // The matrix to factorise, column-major: a[r + c * n]. clear() sets it to zero (one contiguous
+  // fill: cheaper than visiting the listed nonzeros of L and U one by one); after factorise() it
+  // holds L and U.
   std::array<double, n * n>& matrix() noexcept { return lu_; }
 
-  void clear() noexcept {
-    for (int k = 0; k < n; ++k) {
-      for (int e = l_start_[k]; e < l_start_[k + 1]; ++e) at(l_row_[e], k) = 0.0;
-      for (int e = u_start_[k]; e < u_start_[k + 1]; ++e) at(k, u_column_[e]) = 0.0;
-      at(k, k) = 0.0;
-    }
-  }
+  void clear() noexcept { lu_.fill(0.0); }
 
   void factorise() noexcept {
     int l_count = 0, u_count = 0;
     for (int k = 0; k < n; ++k) {
+      // One pass down column k: the pivot, and the rows holding nonzeros (written where column k
+      // of L goes, pending the scaling), so that the scaling visits these rows only.
+      l_start_[k] = l_count;
       int p = k;
       double biggest = std::abs(at(k, k));
       for (int i = k + 1; i < n; ++i) {
-        if (std::abs(at(i, k)) > biggest) {
-          biggest = std::abs(at(i, k));
+        const double v = at(i, k);
+        if (v == 0.0) continue;
+        l_row_[l_count++] = i;
+        if (std::abs(v) > biggest) {
+          biggest = std::abs(v);
           p = i;
         }
       }
@@ -48,17 +50,21 @@ class FixedLu {
       if (p != k) {
         for (int j = k; j < n; ++j) std::swap(at(k, j), at(p, j));
       }
-      // Column k of L, and [first, end): its rows from the first to the last nonzero.
-      l_start_[k] = l_count;
-      int first = n, end = k + 1;
       const double pivot = at(k, k);
       inverse_[k] = 1.0 / pivot;
       // Multiplying by 1 / pivot is one rounding away from dividing, and much cheaper, unless
       // 1 / pivot is subnormal (pivots above ~4e307) or not finite (a zero pivot).
       multiply_[k] = std::abs(inverse_[k]) >= std::numeric_limits<double>::min() &&
                      std::abs(inverse_[k]) <= std::numeric_limits<double>::max();
+      // Column k of L, and [first, end): its rows from the first to the last nonzero. The rows
+      // listed above (row p now holds the old diagonal, maybe a zero) are scaled and kept while
+      // nonzero (a product can underflow).
+      const int listed = l_count;
+      l_count = l_start_[k];
+      int first = n, end = k + 1;
       if (biggest != 0.0) {
-        for (int i = k + 1; i < n; ++i) {
+        for (int e = l_start_[k]; e < listed; ++e) {
+          const int i = l_row_[e];
           at(i, k) = multiply_[k] ? at(i, k) * inverse_[k] : at(i, k) / pivot;
           if (at(i, k) != 0.0) {
             l_row_[l_count++] = i;
@@ -67,7 +73,8 @@ class FixedLu {
           }
         }
       }
-      // Row k of U, and the rank-1 update of the trailing columns it reaches.
+      // Row k of U, and the rank-1 update of the trailing columns it reaches (over a range of
+      // rows: the nonzeros of a column of L are close together, and a contiguous loop vectorises).
       u_start_[k] = u_count;
       const double* lk = &lu_[k * n];
       for (int j = k + 1; j < n; ++j) {
