@@ -13,6 +13,7 @@
 #include <memory>
 #include <vector>
 
+#include "control_gradient.hpp"
 #include "ocpgen/rti.hpp"
 #include "speed_limit.hpp"
 
@@ -49,15 +50,7 @@ double penalised_cost(const std::vector<double>& u) {
 double largest_cost_gradient(const ocpgen::RtiSolver<M>& solver) {
   std::vector<double> u(M::N);
   for (int k = 0; k < M::N; ++k) u[k] = solver.control(k)[0];
-  const double delta = 1e-6;
-  double worst = 0.0;
-  for (int k = 0; k < M::N; ++k) {
-    auto up = u, um = u;
-    up[k] += delta;
-    um[k] -= delta;
-    worst = std::max(worst, std::abs((penalised_cost(up) - penalised_cost(um)) / (2 * delta)));
-  }
-  return worst;
+  return rti_test::largest_control_gradient(u, penalised_cost);
 }
 
 TEST(RtiConstraintCurvature, ConvergesInAFewStepsWhereGaussNewtonStalls) {

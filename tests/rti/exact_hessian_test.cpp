@@ -14,6 +14,7 @@
 #include <memory>
 #include <vector>
 
+#include "control_gradient.hpp"
 #include "ocpgen/rti.hpp"
 #include "speed_limit.hpp"
 
@@ -90,15 +91,7 @@ TEST(RtiExactHessian, ConvergesInFewerIterationsToAStationaryPoint) {
     apart = std::max(apart, std::abs(u[k] - path_rows->control(k)[0]));
   }
   EXPECT_LT(apart, 1e-7);
-  const double delta = 1e-6;
-  double gradient = 0.0;
-  for (int k = 0; k < M::N; ++k) {
-    auto up = u, um = u;
-    up[k] += delta;
-    um[k] -= delta;
-    gradient = std::max(gradient, std::abs((penalised_cost(up) - penalised_cost(um)) / (2 * delta)));
-  }
-  EXPECT_LT(gradient, 1e-6);
+  EXPECT_LT(rti_test::largest_control_gradient(u, penalised_cost), 1e-6);
 }
 
 }  // namespace

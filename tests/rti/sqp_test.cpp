@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "control_gradient.hpp"
 #include "ocpgen/rti.hpp"
 #include "pendulum.hpp"
 
@@ -67,17 +68,9 @@ TEST(RtiSqp, ConvergesFastToAStationaryPointOfTheNonlinearProblem) {
   }
   std::vector<double> u(M::N);
   for (int k = 0; k < M::N; ++k) u[k] = solver->control(k)[0];
-  const double delta = 1e-6;
-  double worst = 0.0;
-  for (int k = 0; k < M::N; ++k) {
-    auto up = u, um = u;
-    up[k] += delta;
-    um[k] -= delta;
-    const double g =
-        (single_shooting_cost<M>(x0, up) - single_shooting_cost<M>(x0, um)) / (2 * delta);
-    worst = std::max(worst, std::abs(g));
-  }
-  EXPECT_LT(worst, 1e-6);
+  EXPECT_LT(rti_test::largest_control_gradient(
+                u, [&](const std::vector<double>& v) { return single_shooting_cost<M>(x0, v); }),
+            1e-6);
   // And the plan is not the trivial one.
   EXPECT_GT(std::abs(u[0]), 1.0);
 }
