@@ -268,9 +268,8 @@ TEST_F(AircraftAgainstIpopt, ExactHessianPassesTheSecondOrderCheckerAndEqualsDif
 
   const auto full = ref::solve<Model>(x0, data.p, at, agreement::ipopt_options());
   ASSERT_TRUE(full.converged) << full.status_name;
-  double largest = hessian_agreement::relative_difference<Model>(x0, data.p, full.w, 1.0, full.lambda);
-  const auto [w, lambda] = hessian_agreement::random_point<Model>(full.w, 1, 1e-2, 10.0);
-  largest = std::max(largest, hessian_agreement::relative_difference<Model>(x0, data.p, w, 0.5, lambda));
+  // one random point: a differenced aircraft Hessian costs 136 ms
+  const double largest = hessian_agreement::largest_relative_difference<Model>(x0, data.p, full, 1e-2, 10.0, 0.5, 1);
   std::printf("aircraft: largest relative difference exact - finite differences %.2e\n", largest);
   EXPECT_LT(largest, 1e-6);
 }

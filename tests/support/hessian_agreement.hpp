@@ -55,14 +55,14 @@ std::pair<std::vector<double>, std::vector<double>> random_point(std::vector<dou
   return {std::move(w), std::move(lambda)};
 }
 
-// The largest relative_difference at the optimum (objective factor 1, its multipliers) and at three
-// random_point's around it (objective factor obj_factor).
+// The largest relative_difference at the optimum (objective factor 1, its multipliers) and at
+// `points` random_point's around it (seeds 1, 2, ...; objective factor obj_factor).
 template <class M>
 double largest_relative_difference(const std::array<double, M::nx>& x0, const ref::Parameters<M>& params,
                                    const ref::Solution<M>& optimum, double radius, double size,
-                                   double obj_factor) {
+                                   double obj_factor, unsigned points = 3) {
   double largest = relative_difference<M>(x0, params, optimum.w, 1.0, optimum.lambda);
-  for (unsigned seed = 1; seed <= 3; ++seed) {
+  for (unsigned seed = 1; seed <= points; ++seed) {
     const auto [w, lambda] = random_point<M>(optimum.w, seed, radius, size);
     largest = std::max(largest, relative_difference<M>(x0, params, w, obj_factor, lambda));
   }
