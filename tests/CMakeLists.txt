@@ -1,12 +1,13 @@
 # One folder per unit; each adds its GoogleTest executables with ocpgen_add_test.
-set(OCPGEN_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared CACHE PATH "The project's shared/ folder (spec, QP data)")
+# QPs of the aircraft problem, read by the QP tests and benchmarks (tests/qp/data/README.md).
+set(OCPGEN_QP_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/qp/data)
 
 function(ocpgen_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
-    OCPGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCPGEN_SHARED_DIR="${OCPGEN_SHARED_DIR}"
+    OCPGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OCPGEN_QP_DATA_DIR="${OCPGEN_QP_DATA_DIR}"
     OCPGEN_BINARY_DIR="${PROJECT_BINARY_DIR}")
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   ocpgen_warnings(${name})

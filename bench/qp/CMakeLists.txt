@@ -1,7 +1,7 @@
 add_executable(qp_bench riccati_ipm_bench.cpp)
 target_include_directories(qp_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/qp)
 target_link_libraries(qp_bench PRIVATE ocpgen::runtime benchmark::benchmark)
-target_compile_definitions(qp_bench PRIVATE OCPGEN_SHARED_DIR="${OCPGEN_SHARED_DIR}")
+target_compile_definitions(qp_bench PRIVATE OCPGEN_QP_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/qp/data")
 target_compile_options(qp_bench PRIVATE -O3)
 ocpgen_warnings(qp_bench)
 ocpgen_native_arch(qp_bench)

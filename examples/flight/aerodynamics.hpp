@@ -1,5 +1,5 @@
 #pragma once
-// Forces and torques of the aircraft model (shared/spec/aircraft-model.md, "Dynamics", with its
+// Forces and torques of the aircraft model (docs/spec/aircraft-model.md, "Dynamics", with its
 // deviations 3 and 4). The plant uses the body axes as they are (true R, no projection): it is the
 // physics; only the controller's model orthonormalises them.
 #include "aircraft_parameters.hpp"

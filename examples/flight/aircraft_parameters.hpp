@@ -1,6 +1,6 @@
 #pragma once
 // The aircraft's constants: Table I of Gros, Quirynen, Diehl (CDC 2012), as cleaned up in
-// shared/spec/aircraft-model.md. Units as in the spec: deflections in degrees, forces in N.
+// docs/spec/aircraft-model.md. Units as in the spec: deflections in degrees, forces in N.
 #include <array>
 
 namespace flight {

@@ -1,5 +1,5 @@
 #pragma once
-// The state reference built from gamma (shared/spec/aircraft-model.md, "Attitude reference from a
+// The state reference built from gamma (docs/spec/aircraft-model.md, "Attitude reference from a
 // position reference gamma(t)"), and the level-flight, free-heading reference used after an
 // actuator failure ("Actuator failure").
 #include "path.hpp"

@@ -1,4 +1,4 @@
-// flight_sim: flies the closed-loop scenarios of shared/spec/scenarios.md and writes, per run,
+// flight_sim: flies the closed-loop scenarios of docs/spec/scenarios.md and writes, per run,
 // <out>/<scenario>/time_series.csv and run.json, then <out>/summary.md and summary.json.
 // Figures: scripts/plot_scenario.py <out>/<scenario>.
 #include <fmt/format.h>

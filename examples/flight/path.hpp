@@ -1,5 +1,5 @@
 #pragma once
-// The position reference gamma(t) of shared/spec/scenarios.md: a chain of lines and circular
+// The position reference gamma(t) of docs/spec/scenarios.md: a chain of lines and circular
 // arcs flown at constant speed, each starting where the previous one ends and tangent to it.
 // A horizontal turn and a vertical loop are the same arc in different planes. gamma is only C0 in
 // its derivatives, so gamma' and gamma'' are taken piece by piece (spec: "Attitude reference").

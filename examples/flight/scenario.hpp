@@ -35,7 +35,7 @@ struct PositionWeightsOff {
   double restore_duration;
 };
 
-// A completion check of shared/spec/scenarios.md, asserted on the finished run.
+// A completion check of docs/spec/scenarios.md, asserted on the finished run.
 struct Check {
   enum class Kind {
     final_distance,       // arg: metres from the final segment at the end

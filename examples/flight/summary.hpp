@@ -1,5 +1,5 @@
 #pragma once
-// The summary row of shared/spec/scenarios.md for one run, and its completion checks.
+// The summary row of docs/spec/scenarios.md for one run, and its completion checks.
 #include <optional>
 #include <string>
 #include <vector>

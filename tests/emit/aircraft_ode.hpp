@@ -1,5 +1,5 @@
 #pragma once
-// The aircraft ODE right-hand side of ../shared/spec/aircraft-model.md (Gros, Quirynen, Diehl, CDC
+// The aircraft ODE right-hand side of docs/spec/aircraft-model.md (Gros, Quirynen, Diehl, CDC
 // 2012, with the spec's deviations 1-5), written with the graph's C++ API. The force model uses the
 // Gram-Schmidt projection of R (the spec's last section): V_E, alpha, beta and the lift and thrust
 // directions come from orthonormalised axes; the kinematics R' = R Omega use the raw axes.

@@ -16,7 +16,7 @@ namespace {
 struct TrimRow {
   double speed, alpha_deg, elevator_deg, thrust, CL;
 };
-// ../shared/spec/aircraft-model.md, "Facts to test against".
+// docs/spec/aircraft-model.md, "Facts to test against".
 constexpr std::array<TrimRow, 4> table = {{{30, 15.44, -10.39, 0.167, 1.055},
                                            {40, 8.86, -0.16, 0.160, 0.596},
                                            {50, 5.70, 4.60, 0.193, 0.382},

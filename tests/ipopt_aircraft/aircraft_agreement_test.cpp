@@ -1,6 +1,6 @@
 // The project's acceptance tests for correctness on the aircraft (issue 6): Ipopt's derivative
 // checker accepts the exact first derivatives of the aircraft NLP, and the generated solver's full
-// SQP converges to Ipopt's optimum in four situations of shared/spec/scenarios.md, with the runtime
+// SQP converges to Ipopt's optimum in four situations of docs/spec/scenarios.md, with the runtime
 // data the simulator gives the controller (examples/flight/runtime_data.hpp): straight flight from
 // a perturbed trim, the U-turn (envelope rows beyond their backed-off limits), an obstacle on the
 // path, and the aileron failure (du_max[0] down to 0.5 deg/s in a steep turn).

@@ -1,4 +1,4 @@
-// models/aircraft.ocp against the spec (../shared/spec/aircraft-model.md): the trim table, a zero
+// models/aircraft.ocp against the spec (docs/spec/aircraft-model.md): the trim table, a zero
 // right-hand side at trim, the parameters of docs/architecture.md, Gram-Schmidt force model, and
 // `ocpgen check` / `ocpgen eval` on the file itself.
 #include <fmt/format.h>

@@ -1,4 +1,4 @@
-// The aircraft QP of shared/data/qp solved from a cold start and compared with HPIPM's solution.
+// The aircraft QP of tests/qp/data solved from a cold start and compared with HPIPM's solution.
 #include <gtest/gtest.h>
 
 #include <cstdio>

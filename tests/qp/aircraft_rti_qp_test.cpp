@@ -28,7 +28,7 @@ TEST_P(AircraftRtiQp, SolvesToDefaultTolerancesAndMatchesIpopt) {
   auto qp = std::make_unique<OcpQp<kAircraftRtiDims>>();
   auto sol = std::make_unique<OcpQpSolution<kAircraftRtiDims>>();
   auto solver = std::make_unique<RiccatiIpm<kAircraftRtiDims>>();
-  const std::string path = std::string(OCPGEN_SOURCE_DIR "/tests/qp/data/") + GetParam();
+  const std::string path = std::string(OCPGEN_QP_DATA_DIR "/") + GetParam();
   fill_ocp_qp(read_ocpqp_text(path), *qp, [](int k) { return k; });
 
   ASSERT_EQ(solver->solve(*qp, *sol), Status::success);

@@ -1,5 +1,5 @@
 #pragma once
-// Reader for the ocpqp-text format of shared/data/qp/README.md (test and benchmark support, host
+// Reader for the ocpqp-text format of tests/qp/data/README.md (test and benchmark support, host
 // code: allocates and throws). Entries are kept by name: file-level ones in `global`, the ones
 // after the k-th `STAGE` header in `stages[k]`.
 #include <fstream>
@@ -116,11 +116,11 @@ void fill_ocp_qp(const OcpQpText& text, OcpQp<dm>& qp, Source source) {
   copy_entry(last, "zu", qp.zuN);
 }
 
-// The aircraft QP of shared/data/qp, and its horizon-N variants built by repeating stages.
+// The aircraft QP of tests/qp/data, and its horizon-N variants built by repeating stages.
 inline constexpr Dims aircraft_dims(int N) { return Dims{N, 22, 4, 4, 4, 8, 7, 7, 7}; }
-inline const char* aircraft_qp_path() { return OCPGEN_SHARED_DIR "/data/qp/aircraft_N20.txt"; }
+inline const char* aircraft_qp_path() { return OCPGEN_QP_DATA_DIR "/aircraft_N20.txt"; }
 inline const char* aircraft_solution_path() {
-  return OCPGEN_SHARED_DIR "/data/qp/aircraft_N20_hpipm_sol.txt";
+  return OCPGEN_QP_DATA_DIR "/aircraft_N20_hpipm_sol.txt";
 }
 
 template <Dims dm>

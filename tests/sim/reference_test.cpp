@@ -1,5 +1,5 @@
 // The references of the four scenarios: gamma is continuous, the attitude axes are orthonormal,
-// and the manoeuvres are as demanding as shared/spec/scenarios.md says.
+// and the manoeuvres are as demanding as docs/spec/scenarios.md says.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The simulator's trim against the trim table of shared/spec/aircraft-model.md, to its printed
+// The simulator's trim against the trim table of docs/spec/aircraft-model.md, to its printed
 // digits.
 #include "trim.hpp"
 
