@@ -2,6 +2,7 @@
 # problem summary; ocpgen: the command-line program on top of it.
 set(OCPGEN_FRONTEND_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/model/diagnostics.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/model/cpp_names.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/model/lexer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/model/parser.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/model/values.cpp
@@ -17,7 +18,8 @@ set(OCPGEN_CLI_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/commands/eval.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/commands/generate.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/commands/load_or_report.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/commands/output_folder.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/commands/output_folder.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/commands/manifest.cpp)
 add_library(ocpgen_frontend STATIC ${OCPGEN_FRONTEND_SOURCES})
 target_include_directories(ocpgen_frontend PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ocpgen_frontend PUBLIC ocpgen_symbolic fmt::fmt)

@@ -1,10 +1,34 @@
 // ocpgen: model file -> checked problem -> generated NMPC solver (docs/architecture.md).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <exception>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "commands/commands.hpp"
+#include "model/diagnostics.hpp"
+
+namespace {
+
+// CLI11 answers a misspelt command with "A subcommand is required": name it and suggest the
+// closest command instead.
+std::optional<int> refuse_unknown_command(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return std::nullopt;
+  std::vector<std::string> names;
+  for (const CLI::App* command : app.get_subcommands({})) names.push_back(command->get_name());
+  const std::string word = argv[1];
+  if (std::find(names.begin(), names.end(), word) != names.end()) return std::nullopt;
+  std::string hint = ocpgen::model::closest_name(word, names);
+  fmt::print(stderr, "ocpgen: unknown command '{}'{}; the commands are {}\nRun with --help for more information.\n",
+             word, hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint), fmt::join(names, ", "));
+  return ocpgen::cli::exit_usage;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace ocpgen::cli;
@@ -30,6 +54,7 @@ int main(int argc, char** argv) {
   eval_command->add_option("--param", eval.params, "name=v1,v2,... (repeatable; other parameters keep their defaults)");
   eval_command->add_option("--print", eval.print, "names to print: lets, states, controls, parameters (comma-separated)");
 
+  if (std::optional<int> status = refuse_unknown_command(app, argc, argv)) return *status;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

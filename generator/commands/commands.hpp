@@ -1,6 +1,6 @@
 #pragma once
 // The subcommands of `ocpgen`. Each returns the process exit status: 0 success, 1 a bad model (its
-// diagnostics already printed to stderr), 2 bad usage.
+// diagnostics already printed to stderr), 2 bad usage (also an output folder that cannot be used).
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,7 +31,9 @@ struct EvalOptions {
 };
 int run_eval(const EvalOptions& options);
 
-// Loads a model; on errors prints the diagnostics to stderr and returns nullopt.
-std::optional<ocp::Problem> load_or_report(const std::string& path, const std::string& name = "");
+// Loads a model; on errors prints the diagnostics to stderr and returns nullopt. `sources`, if
+// given, receives the paths of the model file and every file it includes.
+std::optional<ocp::Problem> load_or_report(const std::string& path, const std::string& name = "",
+                                           std::vector<std::string>* sources = nullptr);
 
 }  // namespace ocpgen::cli

@@ -1,5 +1,7 @@
 #include "expr/graph.hpp"
 
+#include <fmt/format.h>
+
 #include <bit>
 #include <stdexcept>
 #include <utility>
@@ -31,7 +33,13 @@ std::size_t Graph::KeyHash::operator()(const Key& k) const noexcept {
   return static_cast<std::size_t>(h);
 }
 
+void Graph::check_room() const {
+  if (size() >= node_limit_)
+    throw LimitExceeded(fmt::format("the expression graph would grow past its limit of {} nodes", node_limit_));
+}
+
 Expr Graph::variable(std::string name) {
+  check_room();
   Node n;
   n.op = Op::variable;
   n.value = static_cast<double>(variables_.size());
@@ -46,7 +54,13 @@ Expr Graph::intern(const Node& n) {
   const Key key{n.op, n.args[0], n.args[1], n.args[2],
                 n.op == Op::constant ? std::bit_cast<std::uint64_t>(n.value) : 0u};
   const auto [it, inserted] = index_.try_emplace(key, size());
-  if (inserted) nodes_.push_back(n);
+  if (inserted) {
+    if (size() >= node_limit_) {
+      index_.erase(it);
+      check_room();
+    }
+    nodes_.push_back(n);
+  }
   return Expr(this, it->second);
 }
 

@@ -16,6 +16,8 @@
 // - An `Expr` built from a double without a graph (`Expr e = 2.0;`) is a *literal*: it joins the
 //   graph of the first graph expression it is combined with. A default-constructed Expr is 0.
 #include <cstdint>
+#include <limits>
+#include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -71,6 +73,11 @@ struct Node {
   double value = 0.0;  // the constant's value, or the variable's index among the graph's variables
 };
 
+// A graph or matrix would grow past its limit (a model that unrolls to millions of nodes).
+struct LimitExceeded : std::length_error {
+  using std::length_error::length_error;
+};
+
 class Graph {
  public:
   Graph() = default;
@@ -87,6 +94,8 @@ class Graph {
   Expr adopt(Expr e);
 
   int size() const { return static_cast<int>(nodes_.size()); }
+  // At most `nodes` nodes from now on: building one more throws LimitExceeded (the graph is unchanged).
+  void set_node_limit(int nodes) { node_limit_ = nodes; }
   const Node& node(int id) const { return nodes_.at(static_cast<std::size_t>(id)); }
   Expr expr(int id) { return Expr(this, id); }
 
@@ -112,7 +121,10 @@ class Graph {
   Expr intern(const Node& node);
   Expr simplify(Op op, Expr a, Expr b, Expr c);
 
+  void check_room() const;
+
   std::vector<Node> nodes_;
+  int node_limit_ = std::numeric_limits<int>::max();
   std::unordered_map<Key, int, KeyHash> index_;
   std::vector<int> variables_;
   std::vector<std::string> variable_names_;

@@ -1,5 +1,7 @@
 #include "expr/matrix.hpp"
 
+#include <fmt/format.h>
+
 #include <stdexcept>
 #include <string>
 
@@ -21,6 +23,8 @@ Matrix zip(const Matrix& a, const Matrix& b, Expr (*f)(const Expr&, const Expr&)
 
 Matrix::Matrix(int rows, int cols, Expr fill) : rows_(rows), cols_(cols) {
   require(rows >= 0 && cols >= 0, "negative size");
+  if (static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols) > max_entries)
+    throw LimitExceeded(fmt::format("a {} x {} matrix is larger than the limit of {} entries", rows, cols, max_entries));
   entries_.assign(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols), fill);
 }
 

@@ -12,6 +12,9 @@ namespace ocpgen::expr {
 
 class Matrix {
  public:
+  // Larger matrices throw LimitExceeded (graph.hpp): a model value this size is a mistake.
+  static constexpr std::size_t max_entries = 2000000;
+
   Matrix() = default;
   Matrix(int rows, int cols, Expr fill = Expr());  // every entry = fill (default the literal 0)
   // A column vector from its entries. Beware: Matrix{3, 3} is the vector (3, 3); use Matrix(3, 3).

@@ -2,6 +2,7 @@
 // The syntax tree of a model file, as parsed: no names resolved, no shapes known yet.
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,12 @@ struct Statement {
 
 struct Program {
   std::vector<Statement> statements;  // includes spliced in place
+  // Names of statements dropped for a syntax error (what they declare, or the state of a `der`):
+  // their uses are not reported again as unknown.
+  std::set<std::string> unparsed_names;
+  // False after any syntax or lexical error: a dropped statement might have been a `der` or a
+  // declaration, so whole-model checks (every state has an ODE, a state exists) are skipped.
+  bool complete = true;
 };
 
 }  // namespace ocpgen::model

@@ -3,20 +3,45 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
+
+#include "model/limits.hpp"
 
 namespace ocpgen::model {
+
+UnreadableFile::UnreadableFile(const std::string& path, std::string why)
+    : std::runtime_error(fmt::format("cannot read '{}': {}", path, why)), reason(std::move(why)) {}
 
 const std::string& SourceFiles::read(const std::string& path) {
   auto found = texts_.find(path);
   if (found != texts_.end()) return found->second;
+  // Checked before reading, so a folder, a device or a huge file is reported instead of read.
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (error) throw UnreadableFile(path, error.message());
+  if (std::filesystem::is_directory(status)) throw UnreadableFile(path, "it is a folder, not a model file");
+  if (!std::filesystem::is_regular_file(status)) throw UnreadableFile(path, "it is not a regular file");
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (!error && size > max_file_bytes)
+    throw UnreadableFile(path, fmt::format("it is {} bytes, more than the limit of {} for a model file", size,
+                                           max_file_bytes));
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("cannot read '{}'", path));
+  if (!in) throw UnreadableFile(path, std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
   return texts_.emplace(path, text.str()).first->second;
+}
+
+std::vector<std::string> SourceFiles::paths() const {
+  std::vector<std::string> out;
+  for (const auto& entry : texts_) out.push_back(entry.first);
+  return out;
 }
 
 void SourceFiles::add(const std::string& path, std::string text) { texts_[path] = std::move(text); }
@@ -42,6 +67,31 @@ void Diagnostics::error(const SourceLocation& where, std::string message) {
 
 void Diagnostics::note(const SourceLocation& where, std::string message) {
   list_.push_back({Severity::note, where, std::move(message)});
+}
+
+void Diagnostics::sort_by_location() {
+  struct Group {
+    std::size_t file;
+    int line, column;
+    std::vector<Diagnostic> entries;  // the error, then its notes
+  };
+  std::vector<std::string> files;
+  std::vector<Group> groups;
+  for (Diagnostic& d : list_) {
+    if (d.severity == Severity::note && !groups.empty()) {
+      groups.back().entries.push_back(std::move(d));
+      continue;
+    }
+    auto file = std::find(files.begin(), files.end(), d.where.file);
+    if (file == files.end()) file = files.insert(files.end(), d.where.file);
+    groups.push_back({static_cast<std::size_t>(file - files.begin()), d.where.line, d.where.column, {std::move(d)}});
+  }
+  std::stable_sort(groups.begin(), groups.end(), [](const Group& a, const Group& b) {
+    return std::tie(a.file, a.line, a.column) < std::tie(b.file, b.line, b.column);
+  });
+  list_.clear();
+  for (Group& g : groups)
+    for (Diagnostic& d : g.entries) list_.push_back(std::move(d));
 }
 
 namespace {

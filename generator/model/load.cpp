@@ -1,8 +1,11 @@
 #include "model/load.hpp"
 
+#include <fmt/format.h>
+
 #include <cctype>
 #include <filesystem>
 
+#include "model/cpp_names.hpp"
 #include "model/lowering.hpp"
 #include "model/parser.hpp"
 
@@ -17,11 +20,27 @@ std::string identifier_from(const std::string& name) {
 
 namespace {
 
+std::optional<ocp::Problem> lower_checked(const Program& program, const std::string& path, Diagnostics& diagnostics,
+                                          const std::string& name) {
+  // Statements that parsed are still checked after a syntax error elsewhere (names the broken
+  // statements declare are known to be missing, so their uses add no noise), unless the input is
+  // garbage enough to have used up the errors.
+  if (diagnostics.too_many() || (diagnostics.has_errors() && program.statements.empty())) return std::nullopt;
+  std::string problem_name = name.empty() ? identifier_from(std::filesystem::path(path).stem().string()) : name;
+  if (std::optional<std::string> clash = cpp_name_clash(problem_name)) {
+    diagnostics.error({path, 0, 0}, fmt::format("the model's name '{}' (its namespace in the generated code) {}: "
+                                                "rename the file or give --name", problem_name, *clash));
+    return std::nullopt;
+  }
+  return Lowering(program, diagnostics, problem_name, {path, 1, 1}).run();
+}
+
 std::optional<ocp::Problem> lower_program(const Program& program, const std::string& path, Diagnostics& diagnostics,
                                           const std::string& name) {
-  if (diagnostics.has_errors()) return std::nullopt;  // names and shapes of a broken tree would only add noise
-  std::string problem_name = name.empty() ? identifier_from(std::filesystem::path(path).stem().string()) : name;
-  return Lowering(program, diagnostics, problem_name, {path, 1, 1}).run();
+  std::optional<ocp::Problem> problem = lower_checked(program, path, diagnostics, name);
+  diagnostics.sort_by_location();
+  if (diagnostics.has_errors()) return std::nullopt;
+  return problem;
 }
 
 }  // namespace

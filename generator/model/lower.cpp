@@ -95,6 +95,7 @@ Value Lowering::resolve(const Node& n, int order) {
     diagnostics_.error(n.where, "'dt' needs a valid discretization block (horizon and intervals)");
     return Value::poison();
   }
+  if (program_.unparsed_names.count(n.text)) return Value::poison();  // its statement's syntax error is reported
   std::string hint = closest_name(n.text, visible_names());
   if (hint.empty()) {
     std::vector<std::string> functions = Operations::function_names();

@@ -118,6 +118,7 @@ void Lowering::lower_constraint(const Statement& s, int order, const std::string
       }
     }
   }
+  reserve_rows(rows.size(), s.where);
   ocp::ConstraintRows& out = s.terminal ? problem_.terminal_constraints : problem_.stage_constraints;
   for (std::size_t k = 0; k < rows.size(); ++k) {
     Row r = rows[k];

@@ -12,8 +12,6 @@ using expr::Matrix;
 
 namespace {
 
-constexpr int max_size = 100000;
-
 bool declares_name(Statement::Kind k) {
   return k == Statement::Kind::constant || k == Statement::Kind::parameter || k == Statement::Kind::state ||
          k == Statement::Kind::control || k == Statement::Kind::let;
@@ -23,6 +21,7 @@ ocp::Problem make_problem(std::string name) {
   ocp::Problem problem;
   problem.name = std::move(name);
   problem.graph = std::make_shared<expr::Graph>();
+  problem.graph->set_node_limit(max_graph_nodes);
   return problem;
 }
 
@@ -33,8 +32,20 @@ Lowering::Lowering(const Program& program, Diagnostics& diagnostics, std::string
       problem_(make_problem(std::move(name))), ops_(diagnostics) {}
 
 std::optional<ocp::Problem> Lowering::run() {
+  try {
+    lower_all();
+  } catch (const expr::LimitExceeded& e) {
+    diagnostics_.error(current_, fmt::format("{} (see Limits in docs/language.md)", e.what()));
+  } catch (const LimitReached&) {  // reported where it was reached
+  }
+  if (diagnostics_.has_errors()) return std::nullopt;
+  return std::move(problem_);
+}
+
+void Lowering::lower_all() {
   const std::vector<Statement>& statements = program_.statements;
   for (std::size_t i = 0; i < statements.size(); ++i) declare(statements[i], static_cast<int>(i));
+  check_block_names();
   create_variables();
   dependence_.emplace(problem_.x, problem_.u, problem_.p);
   const Statement* discretization = nullptr;
@@ -46,14 +57,16 @@ std::optional<ocp::Problem> Lowering::run() {
       continue;
     }
     discretization = &statements[i];
+    current_ = statements[i].where;
     discretize(statements[i], static_cast<int>(i));
   }
   if (discretization == nullptr) dt_ = problem_.discretization.dt();
-  for (std::size_t i = 0; i < statements.size() && !diagnostics_.too_many(); ++i)
+  for (std::size_t i = 0; i < statements.size() && !diagnostics_.too_many(); ++i) {
+    current_ = statements[i].where;
     lower(statements[i], static_cast<int>(i), "");
+  }
+  current_ = model_start_;
   finish();
-  if (diagnostics_.has_errors()) return std::nullopt;
-  return std::move(problem_);
 }
 
 void Lowering::declare(const Statement& s, int order) {
@@ -71,6 +84,22 @@ void Lowering::declare(const Statement& s, int order) {
   diagnostics_.note(it->second.statement->name_where, fmt::format("'{}' is first defined here", s.name));
 }
 
+// Parameter p gives the generated solver the type p_block: another parameter cannot be called that.
+void Lowering::check_block_names() {
+  const std::string suffix = "_block";
+  for (const auto& [name, d] : globals_) {
+    if (d.statement->kind != Statement::Kind::parameter || name.size() <= suffix.size() ||
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+      continue;
+    auto stem = globals_.find(name.substr(0, name.size() - suffix.size()));
+    if (stem == globals_.end() || stem->second.statement->kind != Statement::Kind::parameter) continue;
+    diagnostics_.error(d.statement->name_where, fmt::format("'{}' is the generated type of parameter '{}' "
+                                                            "(Solver::{}), so it cannot name another parameter",
+                                                            name, stem->first, name));
+    diagnostics_.note(stem->second.statement->name_where, fmt::format("parameter '{}' is here", stem->first));
+  }
+}
+
 void Lowering::create_variables() {
   for (std::size_t i = 0; i < program_.statements.size(); ++i) {
     const Statement& s = program_.statements[i];
@@ -79,6 +108,7 @@ void Lowering::create_variables() {
     Declaration& d = globals_.at(s.name);
     if (d.statement != &s) continue;  // a duplicate, already reported
     int order = static_cast<int>(i);
+    current_ = s.where;
     int rows = 1, cols = 1;
     bool sized = true;
     if (!s.dims.empty()) {
@@ -87,6 +117,11 @@ void Lowering::create_variables() {
       sized = r && c;
       rows = r.value_or(1);
       cols = c.value_or(1);
+      if (sized && static_cast<long>(rows) * cols > max_size) {
+        diagnostics_.error(s.dims[0].where, fmt::format("'{}' would have {} x {} = {} entries, more than the limit of {}",
+                                                        s.name, rows, cols, static_cast<long>(rows) * cols, max_size));
+        sized = false;
+      }
     }
     d.state = Declaration::State::done;
     if (!sized) {
@@ -223,7 +258,9 @@ void Lowering::lower_parameter_default(const Statement& s, int order) {
 void Lowering::lower_der(const Statement& s, int order) {
   auto found = globals_.find(s.name);
   if (found == globals_.end() || found->second.statement->kind != Statement::Kind::state) {
-    if (found == globals_.end()) {
+    if (found == globals_.end() && program_.unparsed_names.count(s.name)) {
+      // the state's declaration had a syntax error, reported already
+    } else if (found == globals_.end()) {
       std::string hint = closest_name(s.name, visible_names());
       diagnostics_.error(s.name_where, fmt::format("unknown state '{}'{}", s.name,
                                                    hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint)));
@@ -267,6 +304,7 @@ void Lowering::lower_cost(const Statement& s, int order, const std::string& suff
     diagnostics_.error(s.value->where, fmt::format("terminal cost '{}' depends on controls", name));
     return;
   }
+  reserve_rows(static_cast<std::size_t>(r.m.size()), s.where);
   ocp::LeastSquares& cost = s.terminal ? problem_.terminal_cost : problem_.stage_cost;
   for (int k = 0; k < r.m.size(); ++k) {
     cost.residual.push_back(problem_.graph->adopt(r.m[k]));
@@ -284,10 +322,23 @@ void Lowering::lower_loop(const Statement& s, int order, const std::string& suff
     return;
   }
   for (int j = *from; j <= *to && !diagnostics_.too_many(); ++j) {
+    if (++unrolled_ > max_unrolled) {
+      diagnostics_.error(s.where, fmt::format("loops unroll to more than {} bodies in all (see Limits in "
+                                              "docs/language.md)", max_unrolled));
+      throw LimitReached{};
+    }
     locals_.push_back({{s.name, Value::scalar(problem_.graph->constant(j))}});
     for (const Statement& inner : s.body) lower(inner, order, fmt::format("{}[{}]", suffix, j));
     locals_.pop_back();
   }
+}
+
+void Lowering::reserve_rows(std::size_t count, const SourceLocation& where) {
+  rows_ += count;
+  if (rows_ <= max_rows) return;
+  diagnostics_.error(where, fmt::format("more than {} cost and constraint rows and bounds in all (see Limits in "
+                                        "docs/language.md)", max_rows));
+  throw LimitReached{};
 }
 
 void Lowering::finish() {
@@ -298,7 +349,8 @@ void Lowering::finish() {
   for (std::size_t i = 0; i < problem_.states.size(); ++i) {
     const ocp::Symbol& state = problem_.states[i];
     if (der_of_[i] == nullptr) {
-      diagnostics_.error(state.where, fmt::format("state '{}' has no ODE (add 'der {} = ...')", state.name, state.name));
+      if (program_.complete)  // else the `der` may be among the statements dropped for a syntax error
+        diagnostics_.error(state.where, fmt::format("state '{}' has no ODE (add 'der {} = ...')", state.name, state.name));
       continue;
     }
     for (const Expr& e : ode_[i]) problem_.ode.push_back(problem_.graph->adopt(e));

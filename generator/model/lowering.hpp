@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "model/ast.hpp"
+#include "model/limits.hpp"
 #include "model/values.hpp"
 #include "ocp/dependence.hpp"
 #include "ocp/problem.hpp"
@@ -35,8 +36,13 @@ class Lowering {
     expr::Expr lower, h, upper;
   };
 
+  struct LimitReached {};  // thrown after a limit's error is reported: lowering stops there
+
   // declarations and passes (lower_statements.cpp)
+  void lower_all();
+  void reserve_rows(std::size_t count, const SourceLocation& where);  // throws LimitReached past max_rows
   void declare(const Statement& s, int order);
+  void check_block_names();
   void create_variables();
   void discretize(const Statement& s, int order);
   void lower(const Statement& s, int order, const std::string& suffix);
@@ -71,6 +77,9 @@ class Lowering {
   std::vector<std::vector<expr::Expr>> ode_;          // per state symbol
   std::vector<const Statement*> der_of_;              // per state symbol: its `der` statement
   std::map<int, std::size_t> state_bound_of_, control_bound_of_;  // component index -> position in the bound list
+  SourceLocation current_;  // the statement being lowered, for errors about limits
+  long unrolled_ = 0;       // loop bodies unrolled so far
+  std::size_t rows_ = 0;    // cost and constraint rows and bounds so far
 };
 
 std::string row_name(const std::string& base, const expr::Matrix& shape, int k);

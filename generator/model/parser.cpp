@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "model/cpp_names.hpp"
 #include "model/lexer.hpp"
 
 namespace ocpgen::model {
@@ -21,6 +22,29 @@ bool is_reserved(const std::string& word) {
 namespace {
 
 struct SyntaxError {};  // thrown after the error is reported; the statement loop resynchronises
+
+// Text given directly (not read from a file) is held to the same size limit; a NUL byte means a
+// binary file, which would otherwise give one error per garbage byte.
+bool acceptable_text(const std::string& path, const std::string& text, Diagnostics& diagnostics) {
+  if (text.size() > max_file_bytes) {
+    diagnostics.error({path, 0, 0}, fmt::format("the model is {} bytes, more than the limit of {}", text.size(),
+                                                max_file_bytes));
+    return false;
+  }
+  std::size_t nul = text.find('\0');
+  if (nul == std::string::npos) return true;
+  std::size_t line_start = text.rfind('\n', nul);
+  line_start = line_start == std::string::npos ? 0 : line_start + 1;
+  int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(nul), '\n'));
+  diagnostics.error({path, line, static_cast<int>(nul - line_start) + 1},
+                    "NUL byte in the model (a binary file?): a model file is text");
+  return false;
+}
+
+// The words that start a statement, for "did you mean" on a misspelt one.
+const std::vector<std::string> statement_words = {"include", "const", "param", "state", "control",
+                                                  "let", "der", "cost", "terminal", "soft",
+                                                  "constraint", "bound", "for", "discretization"};
 
 class Parser {
  public:
@@ -40,9 +64,11 @@ class Parser {
         break;
       }
       if (in_block && at(TokenKind::rbrace)) break;
+      statement_name_.clear();
       try {
         statement(out);
       } catch (const SyntaxError&) {
+        if (!statement_name_.empty()) unparsed_.insert(statement_name_);
         synchronise();
       }
     }
@@ -166,9 +192,10 @@ class Parser {
         s.value = expression();
         constraint_options(s);
       } else {
+        std::string hint = at(TokenKind::identifier) ? closest_name(peek().text, statement_words) : "";
         error(peek(), fmt::format("expected a statement (const, param, state, control, let, der, cost, "
-                                  "constraint, bound, for, discretization, include), found {}",
-                                  describe(peek())));
+                                  "constraint, bound, for, discretization, include), found {}{}",
+                                  describe(peek()), hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint)));
       }
     }
     s.comment = end_of_statement();
@@ -177,8 +204,15 @@ class Parser {
 
   void named(Statement& s, bool declares) {
     const Token& name = declares ? declared_name() : expect(TokenKind::identifier, "a state name");
+    if (std::optional<std::string> clash = declares ? cpp_name_clash(name.text, s.kind == Statement::Kind::parameter)
+                                                    : std::nullopt) {
+      // Reported without stopping the statement: the rest of it is still checked.
+      diagnostics_.error(name.where, fmt::format("'{}' {}, so it cannot name a symbol in the generated C++ code",
+                                                 name.text, *clash));
+    }
     s.name = name.text;
     s.name_where = name.where;
+    statement_name_ = name.text;
   }
 
   void dims(Statement& s) {
@@ -259,22 +293,29 @@ class Parser {
       diagnostics_.error(file.where, fmt::format("'{}' includes itself", path));
       return;
     }
+    if (include_stack_.size() >= static_cast<std::size_t>(max_include_depth)) {
+      diagnostics_.error(file.where, fmt::format("includes nested deeper than {} files", max_include_depth));
+      return;
+    }
     try {
       files_.read(path);
-    } catch (const std::runtime_error&) {
-      diagnostics_.error(file.where, fmt::format("cannot read included file '{}'", path));
+    } catch (const UnreadableFile& e) {
+      diagnostics_.error(file.where, fmt::format("cannot read included file '{}': {}", path, e.reason));
       return;
     }
     Program included = parse_text(path, files_, diagnostics_, include_stack_);
     for (Statement& s : included.statements) out.push_back(std::move(s));
+    unparsed_.insert(included.unparsed_names.begin(), included.unparsed_names.end());
   }
 
  public:
   static Program parse_text(const std::string& path, SourceFiles& files, Diagnostics& diagnostics,
                             std::vector<std::string>& include_stack) {
+    const std::string& text = files.read(path);
+    if (!acceptable_text(path, text, diagnostics)) return {};
     include_stack.push_back(path);
-    Parser parser(tokenize(path, files.read(path), diagnostics), files, diagnostics, include_stack);
-    Program program{parser.statements(false)};
+    Parser parser(tokenize(path, text, diagnostics), files, diagnostics, include_stack);
+    Program program{parser.statements(false), std::move(parser.unparsed_)};
     include_stack.pop_back();
     return program;
   }
@@ -452,6 +493,8 @@ class Parser {
   std::vector<Token> tokens_;
   std::size_t pos_ = 0;
   int depth_ = 0;
+  std::string statement_name_;       // the name the statement being parsed declares (or its der's state)
+  std::set<std::string> unparsed_;   // Program::unparsed_names
   SourceFiles& files_;
   Diagnostics& diagnostics_;
   std::vector<std::string>& include_stack_;
@@ -461,15 +504,20 @@ class Parser {
 
 Program parse_text(const std::string& path, SourceFiles& files, Diagnostics& diagnostics) {
   std::vector<std::string> include_stack;
-  return Parser::parse_text(path, files, diagnostics, include_stack);
+  const int errors_before = diagnostics.error_count();
+  Program program = Parser::parse_text(path, files, diagnostics, include_stack);
+  program.complete = diagnostics.error_count() == errors_before;
+  return program;
 }
 
 Program parse_file(const std::string& path, SourceFiles& files, Diagnostics& diagnostics) {
   try {
     files.read(path);
-  } catch (const std::runtime_error& e) {
+  } catch (const UnreadableFile& e) {
     diagnostics.error({path, 0, 0}, e.what());
-    return {};
+    Program nothing;
+    nothing.complete = false;
+    return nothing;
   }
   return parse_text(path, files, diagnostics);
 }

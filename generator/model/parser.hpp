@@ -6,11 +6,9 @@
 
 #include "model/ast.hpp"
 #include "model/diagnostics.hpp"
+#include "model/limits.hpp"
 
 namespace ocpgen::model {
-
-// Expressions nested deeper than this are rejected (instead of overflowing the stack).
-constexpr int max_nesting = 256;
 
 // Parses `path` (read through `files`), splicing `include "file"` statements in place; include
 // paths are relative to the including file. Never throws on bad input: everything is a diagnostic.

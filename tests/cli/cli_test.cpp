@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "commands/output_folder.hpp"
@@ -22,9 +23,11 @@ struct Result {
   std::string out, err;
 };
 
-Result run(const std::string& arguments) {
+// Runs ocpgen with `arguments` (in folder `cwd` if given).
+Result run(const std::string& arguments, const fs::path& cwd = {}) {
   fs::path err_file = fs::temp_directory_path() / fmt::format("ocpgen_cli_test_{}.err", ::getpid());
-  std::string command = std::string(OCPGEN_EXE) + " " + arguments + " 2>" + err_file.string();
+  std::string command = (cwd.empty() ? "" : "cd " + cwd.string() + " && ") + std::string(OCPGEN_EXE) + " " +
+                        arguments + " 2>" + err_file.string();
   FILE* pipe = popen(command.c_str(), "r");
   std::string out;
   char buffer[4096];
@@ -127,8 +130,7 @@ TEST_F(Cli, EvalUsageErrorsExitTwo) {
 
 TEST_F(Cli, BadModelLeavesEarlierOutputUntouched) {
   fs::path out = dir_ / "generated";
-  fs::create_directories(out);
-  std::ofstream(out / "earlier.hpp") << "earlier";
+  write_folder(out, {{"earlier.hpp", "earlier"}});
   Result r = run("generate " + bad().string() + " -o " + out.string());
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(read(out / "earlier.hpp"), "earlier");
@@ -137,37 +139,45 @@ TEST_F(Cli, BadModelLeavesEarlierOutputUntouched) {
   EXPECT_EQ(entries, 2);  // bad.ocp and generated: nothing staged is left behind
 }
 
-#ifdef OCPGEN_HAVE_EMITTERS
-TEST_F(Cli, GenerateIsDeterministicAndReplacesTheFolder) {
-  fs::path model = good();
-  fs::path out = dir_ / "generated";
-  fs::create_directories(out);
-  std::ofstream(out / "stale.txt") << "stale";
-  ASSERT_EQ(run("generate " + model.string() + " -o " + out.string()).status, 0);
-  EXPECT_FALSE(fs::exists(out / "stale.txt"));
-  std::map<std::string, std::string> first;
-  for (const auto& e : fs::recursive_directory_iterator(out))
-    if (e.is_regular_file()) first[fs::relative(e.path(), out).string()] = read(e.path());
-  ASSERT_FALSE(first.empty());
-  ASSERT_EQ(run("generate " + model.string() + " -o " + out.string()).status, 0);
-  for (const auto& [path, content] : first) EXPECT_EQ(read(out / path), content) << path;
+TEST_F(Cli, WriteFolderReplacesItsOwnEarlierOutput) {
+  fs::path out = dir_ / "target";
+  write_folder(out, {{"a.hpp", "A1"}, {"sub/b.hpp", "B1"}, {"sub/c.hpp", "C1"}});
+  EXPECT_TRUE(fs::exists(out / "ocpgen_manifest.txt"));
+  write_folder(out, {{"a.hpp", "A2"}, {"sub/b.hpp", "B2"}});
+  EXPECT_EQ(read(out / "a.hpp"), "A2");
+  EXPECT_EQ(read(out / "sub" / "b.hpp"), "B2");
+  EXPECT_FALSE(fs::exists(out / "sub" / "c.hpp"));  // written by ocpgen, no longer generated
 }
-#endif
 
-TEST_F(Cli, WriteFolderReplacesAWholeFolder) {
+TEST_F(Cli, WriteFolderRefusesAFolderWithOtherFiles) {
   fs::path out = dir_ / "target";
   fs::create_directories(out);
   std::ofstream(out / "old.txt") << "old";
+  EXPECT_THROW(write_folder(out, {{"a.hpp", "A"}}), OutputRefused);
+  EXPECT_EQ(read(out / "old.txt"), "old");
+  EXPECT_FALSE(fs::exists(out / "a.hpp"));
+}
+
+TEST_F(Cli, WriteFolderRefusesAFileAddedOrEditedAfterGenerate) {
+  fs::path out = dir_ / "target";
   write_folder(out, {{"a.hpp", "A"}, {"sub/b.hpp", "B"}});
-  EXPECT_EQ(read(out / "a.hpp"), "A");
-  EXPECT_EQ(read(out / "sub" / "b.hpp"), "B");
-  EXPECT_FALSE(fs::exists(out / "old.txt"));
+  std::ofstream(out / "sub" / "mine.cpp") << "mine";
+  EXPECT_THROW(write_folder(out, {{"a.hpp", "A"}}), OutputRefused);
+  EXPECT_EQ(read(out / "sub" / "mine.cpp"), "mine");
+  fs::remove(out / "sub" / "mine.cpp");
+  std::ofstream(out / "a.hpp", std::ios::app) << " edited";
+  try {
+    write_folder(out, {{"a.hpp", "A"}});
+    ADD_FAILURE() << "an edited file was overwritten";
+  } catch (const OutputRefused& e) {
+    EXPECT_NE(std::string(e.what()).find("a.hpp (edited since ocpgen wrote it)"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read(out / "a.hpp"), "A edited");
 }
 
 TEST_F(Cli, WriteFolderFailureLeavesTargetAndNoStaging) {
   fs::path out = dir_ / "target";
-  fs::create_directories(out);
-  std::ofstream(out / "old.txt") << "old";
+  write_folder(out, {{"old.txt", "old"}});
   EXPECT_THROW(write_folder(out, {{"a.hpp", "A"}, {"../escape.hpp", "X"}}), std::runtime_error);
   EXPECT_EQ(read(out / "old.txt"), "old");
   EXPECT_FALSE(fs::exists(out / "a.hpp"));
@@ -176,6 +186,94 @@ TEST_F(Cli, WriteFolderFailureLeavesTargetAndNoStaging) {
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir_)) ++entries;
   EXPECT_EQ(entries, 1);
 }
+
+#ifdef OCPGEN_HAVE_EMITTERS
+std::map<std::string, std::string> contents(const fs::path& folder) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(folder))
+    if (e.is_regular_file()) files[fs::relative(e.path(), folder).string()] = read(e.path());
+  return files;
+}
+
+// `generate` refused with exit 2, naming `shown` and `what`; `folder` is as it was.
+void expect_refused(const Result& r, const std::string& shown, const std::string& what, const fs::path& folder,
+                    const std::map<std::string, std::string>& before) {
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("'" + shown + "'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(nothing written)"), std::string::npos) << r.err;
+  EXPECT_EQ(contents(folder), before);
+}
+
+TEST_F(Cli, GenerateReplacesItsEarlierOutputByteIdentical) {
+  fs::path model = good();
+  fs::path out = dir_ / "generated";
+  ASSERT_EQ(run("generate " + model.string() + " -o " + out.string()).status, 0);
+  std::map<std::string, std::string> first = contents(out);
+  ASSERT_TRUE(first.count("ocpgen_manifest.txt"));
+  ASSERT_GE(first.size(), 4u);
+  ASSERT_EQ(run("generate " + model.string() + " -o " + out.string()).status, 0);
+  EXPECT_EQ(contents(out), first);
+}
+
+TEST_F(Cli, GenerateRefusesAFolderHoldingOtherFiles) {
+  fs::path model = good();
+  fs::path out = dir_ / "src";
+  fs::create_directories(out);
+  std::ofstream(out / "main.cpp") << "int main() {}";
+  auto before = contents(dir_);
+  expect_refused(run("generate " + model.string() + " -o " + out.string()), out.string(), "main.cpp", dir_, before);
+}
+
+TEST_F(Cli, GenerateNeverTouchesTheModelOrItsIncludes) {
+  write("constants.ocp", "param k = 2\n");
+  fs::path model = write("model.ocp", "include \"constants.ocp\"\nstate x\ncontrol u\nder x = k * u\n");
+  auto before = contents(dir_);
+  expect_refused(run("generate " + model.string() + " -o " + dir_.string()), dir_.string(), "holds the model file",
+                 dir_, before);
+  // A folder ocpgen wrote, with the model and its include moved in: still refused.
+  fs::path sub = dir_ / "sub";
+  ASSERT_EQ(run("generate " + model.string() + " -o " + sub.string()).status, 0);
+  fs::path include = write("sub/constants.ocp", "param k = 2\n");
+  fs::path moved = write("sub/model.ocp", read(model));
+  before = contents(dir_);
+  expect_refused(run("generate " + moved.string() + " -o " + sub.string()), sub.string(), "holds the model file", dir_,
+                 before);
+  EXPECT_TRUE(fs::exists(include));
+}
+
+TEST_F(Cli, GenerateRefusesTheCurrentFolder) {
+  fs::path model = good();
+  std::ofstream(dir_ / "main.cpp") << "int main() {}";
+  auto before = contents(dir_);
+  expect_refused(run("generate " + model.string() + " -o .", dir_), ".", "the current folder", dir_, before);
+  fs::path empty = dir_ / "empty";
+  fs::create_directories(empty);
+  // Even an empty one: replacing it would leave the shell standing in a deleted folder.
+  expect_refused(run("generate " + model.string() + " -o .", empty), ".", "the current folder", dir_, before);
+}
+
+TEST_F(Cli, GenerateRefusesAFileGivenAsTheFolder) {
+  fs::path model = good();
+  fs::path file = write("notes.txt", "mine");
+  auto before = contents(dir_);
+  expect_refused(run("generate " + model.string() + " -o " + file.string()), file.string(), "is a file, not a folder",
+                 dir_, before);
+  expect_refused(run("generate " + model.string() + " -o " + model.string()), model.string(),
+                 "is a file, not a folder", dir_, before);
+}
+
+TEST_F(Cli, GenerateRefusesAFolderWhoseParentCannotBeWritten) {
+  // Permission bits do not stop root, who runs these tests in CI; a parent that is a regular file
+  // stops every user.
+  fs::path model = good();
+  fs::path file = write("plain", "mine");
+  auto before = contents(dir_);
+  for (const fs::path& out : {file / "generated", file / "a" / "b"})
+    expect_refused(run("generate " + model.string() + " -o " + out.string()), out.string(), "is not a folder", dir_,
+                   before);
+}
+#endif
 
 }  // namespace
 }  // namespace ocpgen::cli

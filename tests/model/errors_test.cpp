@@ -152,10 +152,11 @@ TEST(Errors, SeveralErrorsInOneRun) {
   for (const Diagnostic& d : l.diagnostics.all())
     if (d.severity == Severity::error) messages.push_back(d.message);
   ASSERT_EQ(messages.size(), 4u) << l.report;
-  EXPECT_EQ(messages[0], "unknown symbol 'uu' (did you mean 'u'?)");
-  EXPECT_EQ(messages[1], "dimension mismatch in '+': 2x1 and 3x1");
-  EXPECT_EQ(messages[2], "division by a constant zero");
-  EXPECT_EQ(messages[3], "state 'y' has no ODE (add 'der y = ...')");
+  // In line order, though the missing ODE (line 2) is found last.
+  EXPECT_EQ(messages[0], "state 'y' has no ODE (add 'der y = ...')");
+  EXPECT_EQ(messages[1], "unknown symbol 'uu' (did you mean 'u'?)");
+  EXPECT_EQ(messages[2], "dimension mismatch in '+': 2x1 and 3x1");
+  EXPECT_EQ(messages[3], "division by a constant zero");
 }
 
 TEST(Errors, SeveralSyntaxErrorsInOneRun) {
