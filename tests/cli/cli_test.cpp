@@ -99,6 +99,36 @@ TEST_F(Cli, BadModelExitsOneWithCompilerStyleReport) {
   EXPECT_NE(missing.err.find((dir_ / "missing.ocp").string() + ": error: cannot read"), std::string::npos) << missing.err;
 }
 
+TEST_F(Cli, AMisspeltCommandGetsASuggestion) {
+  Result r = run("chek " + good().string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("unknown command 'chek' (did you mean 'check'?)"), std::string::npos) << r.err;
+  Result far = run("frobnicate");
+  EXPECT_EQ(far.status, 2);
+  EXPECT_NE(far.err.find("unknown command 'frobnicate'; the commands are generate, check, eval"), std::string::npos)
+      << far.err;
+}
+
+TEST_F(Cli, AnUnreadableModelSaysWhy) {
+  const fs::path missing = dir_ / "missing.ocp";
+  Result r = run("check " + missing.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find(missing.string() + ": error: cannot read '" + missing.string() + "': No such file or directory"),
+            std::string::npos) << r.err;
+  fs::create_directories(dir_ / "folder.ocp");
+  Result folder = run("check " + (dir_ / "folder.ocp").string());
+  EXPECT_EQ(folder.status, 1);
+  EXPECT_NE(folder.err.find("it is a folder, not a model file"), std::string::npos) << folder.err;
+  EXPECT_EQ(folder.err.find("empty model"), std::string::npos) << folder.err;
+}
+
+TEST_F(Cli, ClassAsTheNamespaceIsAUsageError) {
+  Result r = run("generate " + good().string() + " -o " + (dir_ / "out").string() + " --name class");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--name 'class' is a C++ keyword"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
 TEST_F(Cli, CheckPrintsSizesAndSparsity) {
   Result r = run("check " + good().string());
   ASSERT_EQ(r.status, 0) << r.err;

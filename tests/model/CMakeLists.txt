@@ -1,6 +1,7 @@
 if(TARGET ocpgen_frontend)
   ocpgen_add_test(model_parser_test SOURCES parser_test.cpp LIBS ocpgen_frontend)
   ocpgen_add_test(model_errors_test SOURCES errors_test.cpp corpus_test.cpp LIBS ocpgen_frontend)
+  ocpgen_add_test(model_limits_test SOURCES limits_test.cpp LIBS ocpgen_frontend)
   ocpgen_add_test(model_cpp_names_test SOURCES cpp_names_test.cpp LIBS ocpgen_frontend)
   ocpgen_add_test(model_lowering_test SOURCES lowering_test.cpp LIBS ocpgen_frontend)
   ocpgen_add_test(model_aircraft_test SOURCES aircraft_test.cpp LIBS ocpgen_frontend)

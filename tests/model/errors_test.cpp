@@ -1,4 +1,5 @@
 // One test per kind of model error: each asserts the location and the message.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "model_text.hpp"
@@ -41,6 +42,15 @@ TEST(Errors, UnknownStatement) {
   expect_first_error(with_model("minimize x\n"), 4, 1,
                      "expected a statement (const, param, state, control, let, der, cost, constraint, bound, for, "
                      "discretization, include), found 'minimize'");
+}
+
+TEST(Errors, MisspeltKeywordWithSuggestion) {
+  expect_first_error(with_model("constrant c: x <= 1\n"), 4, 1,
+                     "expected a statement (const, param, state, control, let, der, cost, constraint, bound, for, "
+                     "discretization, include), found 'constrant' (did you mean 'constraint'?)");
+  expect_first_error(with_model("terminal cots c = x weight 1\n"), 4, 10,
+                     "expected a statement (const, param, state, control, let, der, cost, constraint, bound, for, "
+                     "discretization, include), found 'cots' (did you mean 'cost'?)");
 }
 
 TEST(Errors, UnknownSymbolWithSuggestion) {
@@ -162,6 +172,19 @@ TEST(Errors, SeveralErrorsInOneRun) {
 TEST(Errors, SeveralSyntaxErrorsInOneRun) {
   auto l = load_text("state x\nlet a = )\nlet b = 1 2\nlet c = [1, 2; 3]\n");
   EXPECT_EQ(l.diagnostics.error_count(), 3) << l.report;
+}
+
+TEST(Errors, ASyntaxErrorDoesNotHideSemanticErrorsOfOtherStatements) {
+  // Line 4 is broken; lines 5 and 7 have semantic errors; line 6 uses the broken 'a', which is not
+  // reported again as unknown.
+  auto l = load_text(with_model("let a = (1 +\nlet b = zz\nlet c = a + 1\nconst d = 1 / 0\n"));
+  ASSERT_FALSE(l.problem);
+  std::vector<std::string> located;
+  for (const Diagnostic& d : l.diagnostics.all())
+    located.push_back(fmt::format("{}:{}: {}", d.where.line, d.where.column, d.message));
+  EXPECT_EQ(located, (std::vector<std::string>{"4:13: expected an expression, found end of line",
+                                               "5:9: unknown symbol 'zz'", "7:13: division by a constant zero"}))
+      << l.report;
 }
 
 }  // namespace
