@@ -6,6 +6,8 @@ Usage: /usr/bin/python3 scripts/plot_scenario.py <run folder> [<run folder> ...]
 A run folder is what flight_sim writes per scenario (time_series.csv, run.json). Writes, as PNG
 and SVG into the same folder:
   trajectory  the 3D path with its reference, the obstacles and attitude markers
+  manoeuvre   top (x-y) and side (x-z) projections with equal axes, zoomed on the manoeuvre, the
+              balls drawn to scale with the closest approach marked
   envelope    CL, e3'F, TR and |V| against time; physical limits solid, backed-off limits dashed
   actuator    (runs with a failure) the failed surface's rate and position with the shrinking bound
 Needs Debian's python3-matplotlib (and numpy); no other package.
@@ -93,6 +95,67 @@ def plot_trajectory(run_dir, series, run):
     save(fig, run_dir, "trajectory")
 
 
+def manoeuvre_window(series, run):
+    """Samples of the manoeuvre: with obstacles, within 4 radii of a ball; otherwise where the
+    attitude leaves straight and level flight along the initial heading (|e1 - e1(0)| or
+    |e3 - 1z| above 0.2), padded by 1 s."""
+    t = series["t"]
+    p, e1, e3 = vec(series, "p"), vec(series, "e1"), vec(series, "e3")
+    away = np.zeros_like(t, dtype=bool)
+    for o in run["obstacles"]:
+        away |= np.linalg.norm(p - np.array(o["centre"]), axis=1) < 4.0 * o["radius"]
+    if not run["obstacles"]:
+        away = (np.linalg.norm(e1 - e1[0], axis=1) > 0.2) | \
+            (np.linalg.norm(e3 - np.array([0.0, 0.0, 1.0]), axis=1) > 0.2)
+    if not away.any():
+        return np.ones_like(t, dtype=bool)
+    t0, t1 = t[away].min() - 1.0, t[away].max() + 1.0
+    return (t >= t0) & (t <= t1)
+
+
+def draw_projection(ax, series, run, window, axes, labels):
+    """One projection (axes: the two coordinate indices) of the path in the window."""
+    p, ref = vec(series, "p"), vec(series, "ref_p")
+    a, b = axes
+    tracked = (series["position_weight"] > 0) & (series["level_flight"] == 0) & window
+    ax.plot(p[window, a], p[window, b], color="tab:blue", label="aircraft")
+    ax.plot(np.where(tracked, ref[:, a], np.nan), np.where(tracked, ref[:, b], np.nan),
+            color="tab:orange", linestyle="--", label="reference (tracked)")
+    t = series["t"]
+    for s in np.arange(np.ceil(t[window].min()), t[window].max() + 1e-9, 1.0):
+        i = int(np.argmin(np.abs(t - s)))
+        ax.plot(p[i, a], p[i, b], "k.", markersize=4)
+        ax.annotate(f"{s:g} s", (p[i, a], p[i, b]), fontsize=6, xytext=(2, 2),
+                    textcoords="offset points")
+    for k, o in enumerate(run["obstacles"]):
+        c = np.array(o["centre"])
+        ax.add_patch(plt.Circle((c[a], c[b]), o["radius"], color="tab:gray", alpha=0.3))
+        ax.add_patch(plt.Circle((c[a], c[b]), o["radius"], fill=False, color="tab:gray"))
+        ax.annotate(f"O{k + 1}", (c[a], c[b]), ha="center", va="center", fontsize=8)
+        d = np.linalg.norm(p - c, axis=1)
+        i = int(np.argmin(d))
+        ax.plot(p[i, a], p[i, b], "x", color="tab:red")
+        ax.annotate(f"{d[i] / o['radius']:.2f} R", (p[i, a], p[i, b]), color="tab:red",
+                    fontsize=7, xytext=(4, -10), textcoords="offset points")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel(labels[0])
+    ax.set_ylabel(labels[1])
+    ax.grid(True, alpha=0.3)
+
+
+def plot_manoeuvre(run_dir, series, run):
+    window = manoeuvre_window(series, run)
+    fig, (top, side) = plt.subplots(2, 1, figsize=(9, 9))
+    draw_projection(top, series, run, window, (0, 1), ("x [m]", "y [m]"))
+    draw_projection(side, series, run, window, (0, 2), ("x [m]", "z (up) [m]"))
+    t = series["t"][window]
+    top.set_title(f"{run['scenario']}: the manoeuvre, t = {t.min():.1f}-{t.max():.1f} s, "
+                  "top view (balls to scale)")
+    side.set_title("side view")
+    top.legend(loc="best", fontsize=8)
+    save(fig, run_dir, "manoeuvre")
+
+
 def plot_limits(ax, t, series, name):
     for suffix, style in (("max", "-"), ("min", "-"), ("max_backed_off", "--"),
                           ("min_backed_off", "--")):
@@ -151,10 +214,11 @@ def main(argv):
         series = read_series(run_dir)
         run = json.loads((run_dir / "run.json").read_text())
         plot_trajectory(run_dir, series, run)
+        plot_manoeuvre(run_dir, series, run)
         plot_envelope(run_dir, series, run)
         if run["failure"]:
             plot_actuator(run_dir, series, run)
-        names = ["trajectory", "envelope"] + (["actuator"] if run["failure"] else [])
+        names = ["trajectory", "manoeuvre", "envelope"] + (["actuator"] if run["failure"] else [])
         print(f"figures: {', '.join(str(run_dir / (n + '.png')) for n in names)} (and .svg)")
 
 

@@ -15,7 +15,9 @@ add_library(flight_sim_lib STATIC
   time_series_csv.cpp
   trim.cpp)
 target_include_directories(flight_sim_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(flight_sim_lib PUBLIC ocpgen::runtime Eigen3::Eigen Boost::boost fmt::fmt)
+find_package(nlohmann_json 3 REQUIRED)  # Debian's nlohmann-json3-dev: the reports' JSON
+target_link_libraries(flight_sim_lib PUBLIC ocpgen::runtime Eigen3::Eigen Boost::boost fmt::fmt
+                                            nlohmann_json::nlohmann_json)
 ocpgen_warnings(flight_sim_lib)
 
 # The generated-solver controller is the build's one heavy unit (~1 min): compiled once, linked by
@@ -25,6 +27,11 @@ target_link_libraries(flight_nmpc_controller PUBLIC flight_sim_lib aircraft_solv
 ocpgen_warnings(flight_nmpc_controller)
 ocpgen_native_arch(flight_nmpc_controller)
 
+# The best escape from a ball: an Ipopt NLP on the plant's model (host only).
+add_library(flight_escape STATIC best_escape.cpp escape_nlp.cpp escape_report.cpp)
+target_link_libraries(flight_escape PUBLIC flight_sim_lib ocpgen_reference)
+ocpgen_warnings(flight_escape)
+
 add_executable(flight_sim main.cpp)
-target_link_libraries(flight_sim PRIVATE flight_nmpc_controller CLI11::CLI11)
+target_link_libraries(flight_sim PRIVATE flight_nmpc_controller flight_escape CLI11::CLI11)
 ocpgen_warnings(flight_sim)

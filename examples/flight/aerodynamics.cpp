@@ -12,8 +12,9 @@ Eigen::Vector3d block(const State& x, int offset) {
 Vec3 to_array(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 }  // namespace
 
-Aerodynamics aerodynamics(const State& x, const Vec3& wind) {
+Aerodynamics aerodynamics(const State& x, const Vec3& wind, const PlantModel& model) {
   using namespace aircraft;
+  const PlantModel& c = model;
   const Eigen::Vector3d e1 = block(x, idx::e1), e2 = block(x, idx::e2), e3 = block(x, idx::e3);
   const Eigen::Vector3d omega = block(x, idx::omega);
   const Eigen::Vector3d V = block(x, idx::v) - Eigen::Vector3d(wind[0], wind[1], wind[2]);
@@ -27,17 +28,17 @@ Aerodynamics aerodynamics(const State& x, const Vec3& wind) {
   const double beta = VE.y() / std::hypot(VE.x(), VE.z());
   const double beta_t = Vt.y() / std::hypot(Vt.x(), Vt.z());
 
-  const double CL = CLa * alpha;
-  const double CD = CD0 + CDa * alpha * alpha + CDb * beta * beta;
+  const double CL = c.CLa * alpha;
+  const double CD = c.CD0 + CDa * alpha * alpha + CDb * beta * beta;
   const double q = 0.5 * rho * A;
   // Deviation 4: lift along V x e2, which is "up" for positive CL.
   const Eigen::Vector3d F_L = q * CL * speed * V.cross(e2);
   const Eigen::Vector3d F_D = -q * CD * speed * V;
   const Eigen::Vector3d F_T = Tmax * x[idx::u4] * e1;
 
-  const double CR = CRu * x[idx::u1] + CR1 * omega.x() + CR3 * omega.z();
-  const double CP = CPu * x[idx::u2] + CPT * alpha_t + CPa * alpha;
-  const double CY = CYu * x[idx::u3] + CY1 * omega.x() + CYT * beta_t;
+  const double CR = c.CRu * x[idx::u1] + c.CR1 * omega.x() + c.CR3 * omega.z();
+  const double CP = c.CPu * x[idx::u2] + c.CPT * alpha_t + c.CPa * alpha;
+  const double CY = c.CYu * x[idx::u3] + c.CY1 * omega.x() + c.CYT * beta_t;
   const double qV2 = q * speed * speed;
 
   return {to_array(F_L + F_D + F_T), {qV2 * CR, qV2 * CP, qV2 * CY}, CL, speed, alpha, beta};

@@ -2,7 +2,7 @@
 // Forces and torques of the aircraft model (docs/spec/aircraft-model.md, "Dynamics", with its
 // deviations 3 and 4). The plant uses the body axes as they are (true R, no projection): it is the
 // physics; only the controller's model orthonormalises them.
-#include "aircraft_parameters.hpp"
+#include "plant_model.hpp"
 
 namespace flight {
 
@@ -15,6 +15,6 @@ struct Aerodynamics {
   double beta;      // V2 / sqrt(V1^2 + V3^2)
 };
 
-Aerodynamics aerodynamics(const State& x, const Vec3& wind);
+Aerodynamics aerodynamics(const State& x, const Vec3& wind, const PlantModel& model = {});
 
 }  // namespace flight

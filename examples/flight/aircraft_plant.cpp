@@ -7,13 +7,15 @@
 
 namespace flight {
 
-State derivative(const State& x, const Vec3& rates, double u4ref, const Vec3& wind) {
+State derivative(const State& x, const Vec3& rates, double u4ref, const Vec3& wind,
+                 const PlantModel& model) {
   using namespace aircraft;
-  const Aerodynamics aero = aerodynamics(x, wind);
+  const Aerodynamics aero = aerodynamics(x, wind, model);
+  const Vec3& inertia = model.inertia;
   State dx{};
   for (int i = 0; i < 3; ++i) {
     dx[idx::p + i] = x[idx::v + i];
-    dx[idx::v + i] = aero.force[i] / m;  // deviation 1: m v' = F - m g 1z
+    dx[idx::v + i] = aero.force[i] / model.mass;  // deviation 1: m v' = F - m g 1z
   }
   dx[idx::v + 2] -= g;
 
@@ -54,7 +56,7 @@ State AircraftPlant::advance(const State& x, const Control& u, double t, double 
   namespace odeint = boost::numeric::odeint;
   const double u4ref = std::clamp(u[3], 0.0, 1.0);
   const auto rhs = [&](const State& s, State& ds, double time) {
-    ds = derivative(s, applied_rates(s, u, bound(time)), u4ref, options_.wind);
+    ds = derivative(s, applied_rates(s, u, bound(time)), u4ref, options_.wind.at(time), options_.model);
   };
   auto stepper = odeint::make_controlled(options_.abs_tol, options_.rel_tol,
                                          odeint::runge_kutta_dopri5<State>());

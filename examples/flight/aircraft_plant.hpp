@@ -5,7 +5,8 @@
 // controller against the physics, not against itself.
 #include <functional>
 
-#include "aircraft_parameters.hpp"
+#include "plant_model.hpp"
+#include "wind_field.hpp"
 
 namespace flight {
 
@@ -15,11 +16,13 @@ using RateBound = std::function<Vec3(double t)>;
 struct PlantOptions {
   double rel_tol = 1e-10;  // the spec asks for 1e-8 or better
   double abs_tol = 1e-10;
-  Vec3 wind{0.0, 0.0, 0.0};
+  WindField wind{};    // steady wind and gust
+  PlantModel model{};  // nominal unless a campaign draws a mismatch
 };
 
 // X' = f(X) with the surface rates already saturated (`rates`, deg/s) and the thrust setpoint.
-State derivative(const State& x, const Vec3& rates, double u4ref, const Vec3& wind);
+State derivative(const State& x, const Vec3& rates, double u4ref, const Vec3& wind,
+                 const PlantModel& model = {});
 
 // The surface rates the actuators deliver for command u: clipped to +-bound, and zero while the
 // surface sits at its deflection limit and is driven further out.

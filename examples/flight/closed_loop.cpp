@@ -20,7 +20,7 @@ bool finite(const State& x) {
 RunRecord simulate(const Scenario& scenario, Controller& controller,
                    const SimulationOptions& options) {
   PlantOptions plant_options = options.plant;
-  plant_options.wind = scenario.wind;
+  plant_options.wind.steady = scenario.wind;
   const AircraftPlant plant(plant_options);
   const RateBound bound = [&](double t) { return rate_bound(scenario.failure, t); };
   RuntimeData data(scenario);
@@ -37,7 +37,7 @@ RunRecord simulate(const Scenario& scenario, Controller& controller,
   const auto sample = [&](double t, const State& x, const Control& u) {
     run.samples.push_back({t, static_cast<int>(run.steps.size()) - 1, x, data.reference(t, t),
                            data.position_weight(t, t), data.level_flight(t), bound(t),
-                           applied_rates(x, u, bound(t)), envelope(x, scenario.wind)});
+                           applied_rates(x, u, bound(t)), envelope(x, plant_options.wind.at(t), plant_options.model)});
   };
 
   State x = run.trim.state;

@@ -10,7 +10,7 @@
 namespace flight {
 
 struct SimulationOptions {
-  PlantOptions plant;              // its wind is replaced by the scenario's
+  PlantOptions plant;              // its steady wind is replaced by the scenario's
   int substeps = 10;               // plant samples per sampling period
   std::optional<double> duration;  // overrides the scenario's; at least one sampling period
   std::function<void(double t, double duration)> progress;  // called after every step

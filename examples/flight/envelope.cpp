@@ -7,8 +7,8 @@
 
 namespace flight {
 
-EnvelopeValues envelope(const State& x, const Vec3& wind) {
-  const Aerodynamics aero = aerodynamics(x, wind);
+EnvelopeValues envelope(const State& x, const Vec3& wind, const PlantModel& model) {
+  const Aerodynamics aero = aerodynamics(x, wind, model);
   double e3F = 0.0;
   for (int i = 0; i < 3; ++i) e3F += x[idx::e3 + i] * aero.force[i];
   return {aero.CL, aero.airspeed, e3F, aero.torque[0]};

@@ -4,7 +4,7 @@
 // aims at.
 #include <array>
 
-#include "aircraft_parameters.hpp"
+#include "plant_model.hpp"
 
 namespace flight {
 
@@ -34,7 +34,7 @@ inline constexpr std::array<EnvelopeRow, 7> envelope_rows{{
     {Quantity::TR, -1.0, 8.4e4, 0.17},
 }};
 
-EnvelopeValues envelope(const State& x, const Vec3& wind);
+EnvelopeValues envelope(const State& x, const Vec3& wind, const PlantModel& model = {});
 
 // Per quantity: max over its rows of sign * value / limit, for the physical limit and for the
 // backed-off one (above 1 means the limit is exceeded).

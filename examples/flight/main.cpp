@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "closed_loop.hpp"
+#include "escape_report.hpp"
 #include "hold_trim_controller.hpp"
 #include "nmpc_controller.hpp"
 #include "scenario_command_line.hpp"
@@ -22,7 +23,8 @@
 
 namespace {
 
-const std::vector<std::string> paper_scenarios{"uturn", "flip", "aileron-failure", "obstacles"};
+const std::vector<std::string> paper_scenarios{"uturn", "flip", "aileron-failure", "obstacles",
+                                               "obstacles-late"};
 
 const std::vector<std::string> controllers{"nmpc", "hold-trim"};
 
@@ -37,7 +39,7 @@ int main(int argc, char** argv) {
   int substeps = 10;
   double rel_tol = 1e-10;
   app.add_option("--scenario", scenario,
-                 "uturn, flip, aileron-failure, obstacles, all, or the name of any "
+                 "uturn, flip, aileron-failure, obstacles, obstacles-late, all, or the name of any "
                  "<scenarios-dir>/<name>.scn");
   flight::add_scenario_options(app, command_line);
   app.add_option("--controller", controller_name, "nmpc (the generated aircraft solver) or hold-trim (holds the initial trim controls)")
@@ -81,7 +83,9 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(run_dir);
       flight::write_time_series_csv(run_dir / "time_series.csv", run);
       flight::write_run_json(run_dir / "run.json", sc, run);
-      summaries.push_back(flight::summarize(sc, run));
+      flight::WindField wind = options.plant.wind;
+      wind.steady = sc.wind;
+      summaries.push_back(flight::summarize(sc, run, flight::escape_figures(sc, run, wind)));
       const flight::ScenarioSummary& s = summaries.back();
       fmt::print("{}: {}{} ({} of {} checks passed); {}\n", sc.name, s.passed ? "pass" : "FAIL",
                  s.diverged ? ", diverged" : "",

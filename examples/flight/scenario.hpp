@@ -48,10 +48,18 @@ struct Check {
     obstacle_ratio,       // args: obstacle number (1-based), minimum of |p - pO| / RO
     envelope_within,      // arg: maximum of every quantity over its physical limit
     solver_success,       // no non-zero solver status
+    escape_ratio,         // args: obstacle number, minimum of the closest approach over the best escape
   };
   Kind kind;
   std::vector<double> args;
   std::string text;  // the line as written, for reports
+};
+
+// Ask for the best escape the plant can fly from obstacle `obstacle` (0-based) over `window`
+// seconds after its reveal (best_escape.hpp), to compare the controller's closest approach with.
+struct EscapeRequest {
+  int obstacle;
+  double window;  // s
 };
 
 inline constexpr int max_obstacles = 3;  // NO of models/aircraft.ocp
@@ -77,6 +85,7 @@ struct Scenario {
   std::optional<double> qbeta;  // absent: the model file's value
   SlackWeights envelope_slack;   // the 7 envelope rows
   SlackWeights obstacle_slack;   // the NO obstacle rows
+  std::vector<EscapeRequest> escapes;
   std::vector<Check> checks;
 };
 

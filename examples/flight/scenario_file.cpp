@@ -42,6 +42,7 @@ const std::map<std::string, std::pair<Check::Kind, int>>& check_kinds() {
       {"obstacle-ratio", {Check::Kind::obstacle_ratio, 2}},
       {"envelope-within", {Check::Kind::envelope_within, 1}},
       {"solver-success", {Check::Kind::solver_success, 0}},
+      {"escape-ratio", {Check::Kind::escape_ratio, 2}},
   };
   return kinds;
 }
@@ -156,6 +157,9 @@ class Parser {
                "at most " + std::to_string(max_obstacles) + " obstacles (the solver's NO)");
         s.obstacles.push_back(
             {{number(l, 2), number(l, 3), number(l, 4)}, positive(l, 5), number_nonnegative(l, 1)});
+      } else if (key == "best-escape") {
+        arity(l, 2, 2);
+        s.escapes.push_back({obstacle_index(l, s, 1, "best-escape"), positive(l, 2)});
       } else if (key == "position-weights-off") {
         once(l), arity(l, 3, 3);
         s.position_weights_off =
@@ -181,11 +185,13 @@ class Parser {
                              " argument(s), got " + std::to_string(l.words.size() - 2));
         Check check{c->second.first, {}, l.rest};
         for (std::size_t i = 2; i < l.words.size(); ++i) check.args.push_back(number(l, i));
-        if (check.kind == Check::Kind::obstacle_ratio) {
-          const double k = check.args[0];
-          if (k != std::floor(k) || k < 1 || k > static_cast<double>(s.obstacles.size()))
-            fail(l.number, "check obstacle-ratio: no obstacle number " + l.words[2] +
-                               " (declare obstacles before their checks)");
+        if (check.kind == Check::Kind::obstacle_ratio)
+          obstacle_index(l, s, 2, "check obstacle-ratio");
+        if (check.kind == Check::Kind::escape_ratio) {
+          const int k = obstacle_index(l, s, 2, "check escape-ratio");
+          if (std::none_of(s.escapes.begin(), s.escapes.end(),
+                           [k](const EscapeRequest& e) { return e.obstacle == k; }))
+            fail(l.number, "check escape-ratio needs a 'best-escape " + l.words[2] + "' line before it");
         }
         if (check.kind == Check::Kind::rate_within_bound && !s.failure)
           fail(l.number, "check rate-within-bound needs a 'failure' line before it");
@@ -218,6 +224,15 @@ class Parser {
   }
 
  private:
+  // The 0-based index of the obstacle numbered (from 1) by word i, declared before this line.
+  int obstacle_index(const Line& l, const Scenario& s, std::size_t i, const std::string& what) const {
+    const double k = number(l, i);
+    if (k != std::floor(k) || k < 1 || k > static_cast<double>(s.obstacles.size()))
+      fail(l.number, what + ": no obstacle number " + l.words[i] +
+                         " (declare obstacles before their checks)");
+    return static_cast<int>(k) - 1;
+  }
+
   double number_nonnegative(const Line& l, std::size_t i) const {
     const double v = number(l, i);
     if (v < 0.0)

@@ -82,6 +82,16 @@ CheckResult evaluate(const Check& c, const Scenario& scenario, const RunRecord& 
       return {c.text, worst, c.args[0], worst <= c.args[0],
               "max of the envelope quantities over their physical limits"};
     }
+    case Check::Kind::escape_ratio: {
+      const int k = static_cast<int>(c.args[0]) - 1;
+      const auto e = std::find_if(s.escapes.begin(), s.escapes.end(),
+                                  [k](const EscapeFigure& f) { return f.obstacle == k; });
+      if (e == s.escapes.end())
+        return {c.text, 0.0, c.args[1], false, "the best escape was not computed"};
+      return {c.text, e->ratio, c.args[1], e->ratio >= c.args[1],
+              "closest approach to the centre / the best escape's (" + std::to_string(e->best) +
+                  " RO)"};
+    }
     case Check::Kind::solver_success:
       return {c.text, static_cast<double>(s.nonzero_status), 0.0, s.nonzero_status == 0,
               "count of non-zero solver statuses"};
@@ -105,8 +115,10 @@ std::optional<double> time_to_wings_level(const RunRecord& run, double from, dou
   return std::nullopt;
 }
 
-ScenarioSummary summarize(const Scenario& scenario, const RunRecord& run) {
+ScenarioSummary summarize(const Scenario& scenario, const RunRecord& run,
+                          const std::vector<EscapeFigure>& escapes) {
   ScenarioSummary s;
+  s.escapes = escapes;
   s.name = run.scenario;
   s.controller = run.controller;
   s.diverged = run.diverged;

@@ -5,7 +5,6 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "json_text.hpp"
 
 namespace flight {
 
@@ -21,6 +20,24 @@ std::string ratios(const EnvelopeRatio& r) {
 
 std::string median_max_text(const MedianMax& m, int digits) {
   return fmt::format("{:.{}f} / {:.{}f}", m.median, digits, m.max, digits);
+}
+
+// The controller's closest approach against the plant's best escape, where a scenario asks.
+std::string escapes_markdown(const std::vector<ScenarioSummary>& runs) {
+  std::string md;
+  for (const ScenarioSummary& s : runs)
+    for (const EscapeFigure& e : s.escapes)
+      md += fmt::format("| `{}` | {} | {:.2f} | {:.3f} | {:.3f} ({:.3f}) | {:.3f} | {:.0f} |\n", s.name,
+                        e.obstacle + 1, e.reveal_time, e.controller, e.best, e.flown_by_plant,
+                        e.ratio, e.seconds);
+  if (md.empty()) return md;
+  return "\n## Best escapes\n\nThe plant's best escape from the ball over the window after its "
+         "reveal (min \\|p-pO\\|/RO; an Ipopt optimal control problem on the plant's model, "
+         "several starts; in brackets its controls flown by the plant's own integrator), against "
+         "the controller's closest approach over the same window.\n\n"
+         "| scenario | ball | reveal (s) | controller | best escape (flown) | controller / best | "
+         "solve (s) |\n|---|---|---|---|---|---|---|\n" +
+         md;
 }
 
 }  // namespace
@@ -51,6 +68,7 @@ std::string summary_markdown(const std::vector<ScenarioSummary>& runs) {
         median_max_text(s.preparation_ms, 3), median_max_text(s.feedback_ms, 3),
         median_max_text(s.qp_iterations, 0), s.nonzero_status, s.passed ? "pass" : "**FAIL**");
   }
+  md += escapes_markdown(runs);
   md +=
       "\n## Completion checks\n\n| scenario | check | value | limit | result | meaning |\n"
       "|---|---|---|---|---|---|\n";
@@ -61,51 +79,50 @@ std::string summary_markdown(const std::vector<ScenarioSummary>& runs) {
   return md;
 }
 
+nlohmann::json summary_object(const ScenarioSummary& s) {
+  using nlohmann::json;
+  const auto number = [](const std::optional<double>& v) {
+    return v && std::isfinite(*v) ? json(*v) : json(nullptr);
+  };
+  const auto mm = [](const MedianMax& m) { return json{{"median", m.median}, {"max", m.max}}; };
+  json j;
+  j["controller"] = s.controller;
+  j["time_flown_s"] = s.time_flown;
+  j["diverged"] = s.diverged;
+  for (int q = 0; q < n_quantities; ++q)
+    j["envelope"][quantity_names[q]] = {
+        {"max_over_physical_limit", number(s.envelope[q].physical)},
+        {"max_over_backed_off_limit", number(s.envelope[q].backed_off)}};
+  j["rms_position_error_m"] = number(s.rms_position_error);
+  j["obstacle_min_distance_over_radius"] = json::array();
+  for (double r : s.obstacle_min_ratio) j["obstacle_min_distance_over_radius"].push_back(number(r));
+  j["best_escapes"] = json::array();
+  for (const EscapeFigure& e : s.escapes)
+    j["best_escapes"].push_back({{"obstacle", e.obstacle + 1},
+                                 {"reveal_time_s", e.reveal_time},
+                                 {"best_min_distance_over_radius", e.best},
+                                 {"best_flown_by_plant", e.flown_by_plant},
+                                 {"controller_min_distance_over_radius", e.controller},
+                                 {"controller_over_best", e.ratio},
+                                 {"solve_time_s", e.seconds}});
+  j["altitude_lost_after_failure_m"] = number(s.altitude_lost);
+  j["time_to_wings_level_after_failure_s"] = number(s.time_to_wings_level);
+  j["preparation_time_ms"] = mm(s.preparation_ms);
+  j["feedback_time_ms"] = mm(s.feedback_ms);
+  j["qp_iterations"] = mm(s.qp_iterations);
+  j["nonzero_solver_statuses"] = s.nonzero_status;
+  j["checks"] = json::array();
+  for (const CheckResult& c : s.checks)
+    j["checks"].push_back({{"check", c.check}, {"value", number(c.value)}, {"limit", number(c.limit)},
+                           {"passed", c.passed}, {"meaning", c.detail}});
+  j["passed"] = s.passed;
+  return j;
+}
+
 std::string summary_json(const std::vector<ScenarioSummary>& runs) {
-  std::string js = "{\n";
-  for (std::size_t n = 0; n < runs.size(); ++n) {
-    const ScenarioSummary& s = runs[n];
-    js += fmt::format("  {}: {{\n", json_string(s.name));
-    js += fmt::format("    \"controller\": {},\n    \"time_flown_s\": {},\n    \"diverged\": {},\n",
-                      json_string(s.controller), json_number(s.time_flown),
-                      s.diverged ? "true" : "false");
-    js += "    \"envelope\": {";
-    for (int q = 0; q < n_quantities; ++q)
-      js += fmt::format(
-          "{}{}: {{\"max_over_physical_limit\": {}, \"max_over_backed_off_limit\": {}}}",
-          q ? ", " : "", json_string(quantity_names[q]), json_number(s.envelope[q].physical),
-          json_number(s.envelope[q].backed_off));
-    js += "},\n";
-    js += fmt::format("    \"rms_position_error_m\": {},\n", json_number(s.rms_position_error));
-    std::vector<std::string> obstacles;
-    for (double r : s.obstacle_min_ratio) obstacles.push_back(json_number(r));
-    js += fmt::format("    \"obstacle_min_distance_over_radius\": [{}],\n",
-                      fmt::join(obstacles, ", "));
-    js += fmt::format("    \"altitude_lost_after_failure_m\": {},\n", json_number(s.altitude_lost));
-    js += fmt::format("    \"time_to_wings_level_after_failure_s\": {},\n",
-                      json_number(s.time_to_wings_level));
-    const auto mm = [](const MedianMax& m) {
-      return fmt::format("{{\"median\": {}, \"max\": {}}}", json_number(m.median),
-                         json_number(m.max));
-    };
-    js += fmt::format("    \"preparation_time_ms\": {},\n    \"feedback_time_ms\": {},\n",
-                      mm(s.preparation_ms), mm(s.feedback_ms));
-    js += fmt::format("    \"qp_iterations\": {},\n    \"nonzero_solver_statuses\": {},\n",
-                      mm(s.qp_iterations), s.nonzero_status);
-    js += "    \"checks\": [";
-    for (std::size_t i = 0; i < s.checks.size(); ++i) {
-      const CheckResult& c = s.checks[i];
-      js += fmt::format(
-          "{}\n      {{\"check\": {}, \"value\": {}, \"limit\": {}, \"passed\": {}, "
-          "\"meaning\": {}}}",
-          i ? "," : "", json_string(c.check), json_number(c.value), json_number(c.limit),
-          c.passed ? "true" : "false", json_string(c.detail));
-    }
-    js += s.checks.empty() ? "],\n" : "\n    ],\n";
-    js += fmt::format("    \"passed\": {}\n  }}{}\n", s.passed ? "true" : "false",
-                      n + 1 < runs.size() ? "," : "");
-  }
-  return js + "}\n";
+  nlohmann::json j = nlohmann::json::object();
+  for (const ScenarioSummary& s : runs) j[s.name] = summary_object(s);
+  return j.dump(2) + "\n";
 }
 
 void write_text(const std::filesystem::path& file, const std::string& text) {

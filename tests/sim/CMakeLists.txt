@@ -4,6 +4,7 @@ if(TARGET flight_sim_lib)
     SOURCES trim_test.cpp plant_test.cpp reference_test.cpp schedules_test.cpp
             scenario_file_test.cpp summary_test.cpp closed_loop_test.cpp obstacle_reach_test.cpp
     LIBS flight_sim_lib)
-  ocpgen_add_test(flight_sim_cli_test SOURCES flight_sim_cli_test.cpp)
+  ocpgen_add_test(best_escape_test SOURCES best_escape_test.cpp LIBS flight_escape)
+  ocpgen_add_test(flight_sim_cli_test SOURCES flight_sim_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
   add_dependencies(flight_sim_cli_test flight_sim)  # the test runs the program
 endif()

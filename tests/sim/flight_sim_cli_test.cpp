@@ -1,6 +1,8 @@
 // The flight_sim program end to end on a shortened run, and the figures from its output.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -39,9 +41,9 @@ TEST(FlightSimCli, WritesTheTimeSeriesAndTheSummary) {
   const std::string csv = read(out / "aileron-failure" / "time_series.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 4 + 1);  // header, samples, end
   EXPECT_EQ(csv.rfind("t,step,sampling_instant,p_x", 0), 0u);
-  const std::string json = read(out / "summary.json");
-  EXPECT_NE(json.find("\"aileron-failure\": {"), std::string::npos);
-  EXPECT_NE(json.find("\"time_flown_s\": 1,"), std::string::npos);
+  const nlohmann::json json = nlohmann::json::parse(read(out / "summary.json"));
+  ASSERT_TRUE(json.contains("aileron-failure"));
+  EXPECT_EQ(json["aileron-failure"]["time_flown_s"].get<double>(), 1.0);
   EXPECT_NE(read(out / "summary.md").find("| `aileron-failure` | hold-trim |"), std::string::npos);
   EXPECT_NE(read(out / "aileron-failure" / "run.json").find("\"surface\": \"aileron\""),
             std::string::npos);

@@ -22,7 +22,7 @@ constexpr double reveal = 3.5;  // s
 
 // min over 4 s from the reveal of |p - centre| / radius, with the rates held.
 double reach(const Control& u) {
-  const AircraftPlant plant({1e-8, 1e-8, {0, 0, 0}});
+  const AircraftPlant plant({1e-8, 1e-8, {}, {}});
   const RateBound nominal = [](double) { return Vec3{10.0, 10.0, 10.0}; };
   State x = wings_level_trim(50.0).state;
   x[idx::p] = 50.0 * reveal;  // the trim flown to the reveal

@@ -23,8 +23,8 @@ constexpr Control manoeuvre{8.0, -4.0, 3.0, 0.6};
 
 TEST(Plant, TightAndLooseTolerancesAgree) {
   const State x0 = wings_level_trim(50.0).state;
-  const State loose = fly(AircraftPlant({1e-9, 1e-9, {0, 0, 0}}), x0, manoeuvre, 3.0);
-  const State tight = fly(AircraftPlant({1e-12, 1e-12, {0, 0, 0}}), x0, manoeuvre, 3.0);
+  const State loose = fly(AircraftPlant({1e-9, 1e-9, {}, {}}), x0, manoeuvre, 3.0);
+  const State tight = fly(AircraftPlant({1e-12, 1e-12, {}, {}}), x0, manoeuvre, 3.0);
   // Error scaled per group as in the spec's accuracy table: p by the distance flown, v by |v|.
   double worst = 0.0;
   for (int i = 0; i < nx; ++i) {

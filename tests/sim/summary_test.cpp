@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <sstream>
 
@@ -146,11 +148,12 @@ TEST(SummaryReport, JsonIsKeyedByScenarioAndMarkdownHasOneRowEach) {
       summarize(parse("name a\nduration 4\nairspeed 50\nline\n"), straight_run(5, "a"));
   const ScenarioSummary b =
       summarize(parse("name b\nduration 4\nairspeed 50\nline\n"), straight_run(5, "b"));
-  const std::string json = summary_json({a, b});
-  EXPECT_NE(json.find("\"a\": {"), std::string::npos);
-  EXPECT_NE(json.find("\"b\": {"), std::string::npos);
-  EXPECT_NE(json.find("\"rms_position_error_m\": 3,"), std::string::npos);
-  EXPECT_NE(json.find("\"altitude_lost_after_failure_m\": null"), std::string::npos);
+  const nlohmann::json json = nlohmann::json::parse(summary_json({a, b}));
+  ASSERT_TRUE(json.contains("a"));
+  ASSERT_TRUE(json.contains("b"));
+  EXPECT_EQ(json["a"]["rms_position_error_m"].get<double>(), 3.0);
+  EXPECT_TRUE(json["a"]["altitude_lost_after_failure_m"].is_null());
+  EXPECT_EQ(json["b"]["checks"].size(), 0u);
   const std::string md = summary_markdown({a, b});
   EXPECT_NE(md.find("| `a` | test |"), std::string::npos);
   EXPECT_NE(md.find("| `b` | test |"), std::string::npos);
