@@ -37,7 +37,7 @@ if(TARGET ocpgen)
   add_dependencies(ocpgen_test_cartpole ocpgen_cartpole_generated)
 endif()
 
-foreach(unit expr ad emit qp model cli integrators rti generated ipopt ipopt_aircraft sim)
+foreach(unit expr ad emit qp model cli integrators rti generated ipopt ipopt_aircraft sim firmware)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${unit}/CMakeLists.txt)
     add_subdirectory(${unit})
   endif()

@@ -1,0 +1,53 @@
+# The committed aircraft solver as Cortex-M7 firmware (firmware/): cross-built in its own folder
+# by firmware/CMakeLists.txt, run under QEMU's mps2-an500 with semihosting, its controls compared
+# with the host twin's; the image checked for heap, exception and RTTI support; its worst-case
+# stack from the compiler's stack usage and call graph. Skipped (with a message) without the
+# cross compiler, QEMU or Python.
+find_program(OCPGEN_ARM_GXX arm-none-eabi-g++)
+find_program(OCPGEN_ARM_NM arm-none-eabi-nm)
+find_program(OCPGEN_ARM_READELF arm-none-eabi-readelf)
+find_program(OCPGEN_ARM_SIZE arm-none-eabi-size)
+find_program(OCPGEN_QEMU_ARM qemu-system-arm)
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT OCPGEN_ARM_GXX OR NOT OCPGEN_ARM_NM OR NOT OCPGEN_QEMU_ARM OR NOT Python3_Interpreter_FOUND
+   OR NOT TARGET aircraft_solver)
+  message(STATUS "Firmware tests skipped: need arm-none-eabi-g++, qemu-system-arm, Python 3")
+  return()
+endif()
+
+include(ExternalProject)
+set(image_dir ${CMAKE_CURRENT_BINARY_DIR}/image)
+get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+list(GET eigen_include 0 eigen_include)
+ExternalProject_Add(ocpgen_firmware_image
+  SOURCE_DIR ${PROJECT_SOURCE_DIR}/firmware
+  BINARY_DIR ${image_dir}
+  CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/firmware/arm-none-eabi.cmake
+             -DCMAKE_BUILD_TYPE=Release -DEIGEN3_INCLUDE_DIR=${eigen_include}
+             -DOCPGEN_GENERATED_DIR=${OCPGEN_GENERATED_DIR}
+             -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+             -DCMAKE_C_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+  BUILD_ALWAYS ON
+  INSTALL_COMMAND "")
+set(image ${image_dir}/aircraft_steps.elf)
+set(objects ${image_dir}/CMakeFiles/aircraft_steps.dir)
+
+# Same solver, same steps, host build (portable flags, as tests/generated).
+add_executable(firmware_host_steps host_steps.cpp)
+target_include_directories(firmware_host_steps PRIVATE ${PROJECT_SOURCE_DIR}/firmware)
+target_link_libraries(firmware_host_steps PRIVATE aircraft_solver)
+target_compile_options(firmware_host_steps PRIVATE -fno-exceptions -fno-rtti)
+ocpgen_warnings(firmware_host_steps)
+add_dependencies(firmware_host_steps ocpgen_firmware_image)
+
+add_test(NAME firmware_image_has_no_heap_exceptions_or_rtti
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/image_symbols.py
+          --nm ${OCPGEN_ARM_NM} --readelf ${OCPGEN_ARM_READELF} --objects ${objects} ${image})
+add_test(NAME firmware_qemu_controls_match_host
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_with_qemu.py
+          --qemu ${OCPGEN_QEMU_ARM} --image ${image} --host $<TARGET_FILE:firmware_host_steps>
+          --size ${OCPGEN_ARM_SIZE})
+add_test(NAME firmware_default_path_stack_within_8k
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/worst_stack.py
+          --limit 8192 ${objects})
+set_tests_properties(firmware_qemu_controls_match_host PROPERTIES TIMEOUT 300)
