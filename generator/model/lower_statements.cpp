@@ -84,6 +84,11 @@ void Lowering::declare(const Statement& s, int order) {
   diagnostics_.note(it->second.statement->name_where, fmt::format("'{}' is first defined here", s.name));
 }
 
+Lowering::Declaration* Lowering::declaration_of(const Statement& s) {
+  auto found = globals_.find(s.name);
+  return found != globals_.end() && found->second.statement == &s ? &found->second : nullptr;
+}
+
 // Parameter p gives the generated solver the type p_block: another parameter cannot be called that.
 void Lowering::check_block_names() {
   const std::string suffix = "_block";
@@ -105,8 +110,9 @@ void Lowering::create_variables() {
     const Statement& s = program_.statements[i];
     if (s.kind != Statement::Kind::state && s.kind != Statement::Kind::control && s.kind != Statement::Kind::parameter)
       continue;
-    Declaration& d = globals_.at(s.name);
-    if (d.statement != &s) continue;  // a duplicate, already reported
+    Declaration* declared = declaration_of(s);
+    if (declared == nullptr) continue;  // a duplicate or a built-in name, already reported
+    Declaration& d = *declared;
     int order = static_cast<int>(i);
     current_ = s.where;
     int rows = 1, cols = 1;
@@ -210,8 +216,7 @@ void Lowering::lower(const Statement& s, int order, const std::string& suffix) {
         }
         locals_.back()[s.name] = eval(*s.value, order);
       } else if (!in_loop) {
-        Declaration& d = globals_.at(s.name);
-        if (d.statement == &s) force(d, s.name_where);
+        if (Declaration* d = declaration_of(s)) force(*d, s.name_where);
       } else {
         diagnostics_.error(s.where, "only let, cost, constraint, bound and for are allowed in a loop");
       }
@@ -236,8 +241,9 @@ void Lowering::lower(const Statement& s, int order, const std::string& suffix) {
 }
 
 void Lowering::lower_parameter_default(const Statement& s, int order) {
-  Declaration& d = globals_.at(s.name);
-  if (d.statement != &s || !d.value.ok) return;
+  Declaration* declared = declaration_of(s);
+  if (declared == nullptr || !declared->value.ok) return;
+  Declaration& d = *declared;
   Value v = eval(*s.value, order);
   if (!v.ok) return;
   if (!v.is_constant()) {
@@ -357,10 +363,10 @@ void Lowering::finish() {
   }
   for (const Statement& s : program_.statements) {
     if (s.kind != Statement::Kind::let) continue;
-    const Declaration& d = globals_.at(s.name);
-    if (d.statement != &s || !d.value.ok || d.state != Declaration::State::done) continue;
+    const Declaration* d = declaration_of(s);
+    if (d == nullptr || !d->value.ok || d->state != Declaration::State::done) continue;
     std::vector<Expr> entries;
-    for (const Expr& e : d.value.m.entries()) entries.push_back(problem_.graph->adopt(e));
+    for (const Expr& e : d->value.m.entries()) entries.push_back(problem_.graph->adopt(e));
     problem_.named.emplace_back(s.name, entries);
   }
 }

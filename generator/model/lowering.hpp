@@ -43,6 +43,8 @@ class Lowering {
   void reserve_rows(std::size_t count, const SourceLocation& where);  // throws LimitReached past max_rows
   void declare(const Statement& s, int order);
   void check_block_names();
+  // The declaration `s` made, or nullptr (a duplicate or a built-in name, reported by declare).
+  Declaration* declaration_of(const Statement& s);
   void create_variables();
   void discretize(const Statement& s, int order);
   void lower(const Statement& s, int order, const std::string& suffix);

@@ -53,6 +53,19 @@ TEST(Errors, MisspeltKeywordWithSuggestion) {
                      "discretization, include), found 'cots' (did you mean 'cost'?)");
 }
 
+TEST(Errors, BuiltInNamesCannotBeRedefinedByAnyKindOfStatement) {
+  // Found by the fuzzer: a let or param named pi reached the lowering without a declaration.
+  struct Case {
+    const char* statement;
+    int column;
+    const char* name;
+  };
+  for (const Case& c : {Case{"let pi = 1", 5, "pi"}, Case{"param pi = 1", 7, "pi"}, Case{"const dt = 1", 7, "dt"},
+                        Case{"state dt", 7, "dt"}, Case{"control pi", 9, "pi"}})
+    expect_first_error(with_model(std::string(c.statement) + "\n"), 4, c.column,
+                       fmt::format("'{}' is built in and cannot be redefined", c.name));
+}
+
 TEST(Errors, UnknownSymbolWithSuggestion) {
   expect_first_error(with_model("cost c = xx weight 1\n"), 4, 10, "unknown symbol 'xx' (did you mean 'x'?)");
 }
