@@ -34,6 +34,7 @@ cmake --build "$build" -j2 --target ocpgen_fuzz_parser > "$build/build.log" 2>&1
 
 corpus=$build/fuzz_corpus
 artifacts=$build/fuzz_artifacts
+rm -rf "$artifacts"
 mkdir -p "$corpus" "$artifacts"
 log=$build/fuzz.log
 seeds=("$root/models" "$root/tests/model/bad")
