@@ -28,6 +28,9 @@ if(TARGET ocpgen)
                      ${cartpole_dir}/cartpole_reference.cpp)
   add_custom_command(
     OUTPUT ${cartpole_files}
+    # The folder is the build's own: cleared first, so one written before ocpgen kept a manifest
+    # (which generate needs to replace a folder) does not stop the build.
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${cartpole_dir}
     COMMAND ocpgen generate ${PROJECT_SOURCE_DIR}/models/cartpole.ocp -o ${cartpole_dir}
     DEPENDS ocpgen ${PROJECT_SOURCE_DIR}/models/cartpole.ocp
     COMMENT "Generating the cart-pole solver for the tests")
