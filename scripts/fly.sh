@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds ocpgen, generates the aircraft solver from
-# models/aircraft.ocp into generated/aircraft, flies the four scenarios in closed loop against the
+# models/aircraft.ocp into generated/aircraft, flies the five scenarios in closed loop against the
 # simulated plant and writes figures and a summary.  Usage: scripts/fly.sh [output folder]
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -32,6 +32,11 @@ add_library(flight_escape STATIC best_escape.cpp escape_nlp.cpp escape_report.cp
 target_link_libraries(flight_escape PUBLIC flight_sim_lib ocpgen_reference)
 ocpgen_warnings(flight_escape)
 
-add_executable(flight_sim main.cpp)
-target_link_libraries(flight_sim PRIVATE flight_nmpc_controller flight_escape CLI11::CLI11)
+# The Monte Carlo campaign's draws and noise (no solver inside: tested in tests/sim).
+add_library(flight_campaign STATIC campaign_draw.cpp measurement_noise.cpp)
+target_link_libraries(flight_campaign PUBLIC flight_sim_lib)
+ocpgen_warnings(flight_campaign)
+
+add_executable(flight_sim main.cpp campaign_run.cpp)
+target_link_libraries(flight_sim PRIVATE flight_nmpc_controller flight_escape flight_campaign CLI11::CLI11)
 ocpgen_warnings(flight_sim)

@@ -43,10 +43,11 @@ RunRecord simulate(const Scenario& scenario, Controller& controller,
   State x = run.trim.state;
   for (int k = 0; k < steps; ++k) {
     const double t = k * sampling;
-    data.observe(t, x);
+    const State measured = options.measure ? options.measure(x) : x;
+    data.observe(t, measured);
     const Horizon horizon = data.horizon(t);
-    const ControlResult result = controller.control(t, x, horizon);
-    run.steps.push_back({t, x, result});
+    const ControlResult result = controller.control(t, measured, horizon);
+    run.steps.push_back({t, measured, result});
     for (int j = 0; j < options.substeps; ++j) {
       const double tj = t + j * h;
       sample(tj, x, result.u);

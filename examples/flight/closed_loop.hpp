@@ -14,6 +14,8 @@ struct SimulationOptions {
   int substeps = 10;               // plant samples per sampling period
   std::optional<double> duration;  // overrides the scenario's; at least one sampling period
   std::function<void(double t, double duration)> progress;  // called after every step
+  // The state the controller (and the event logic) sees; absent: the plant's state exactly.
+  std::function<State(const State& x)> measure;
 };
 
 // Starts in wings-level trim at the scenario's airspeed at the origin along +x.

@@ -16,5 +16,5 @@ endif()
 # Issue 7's closed-loop scenario results (host code: the simulator library throws on bad files).
 if(TARGET aircraft_solver AND TARGET flight_sim_lib)
   ocpgen_add_test(generated_aircraft_scenarios_test SOURCES aircraft_scenarios_test.cpp
-                  LIBS aircraft_solver flight_sim_lib)
+                  LIBS aircraft_solver flight_sim_lib flight_escape)
 endif()

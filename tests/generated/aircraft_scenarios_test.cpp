@@ -10,6 +10,7 @@
 #include <string>
 
 #include "closed_loop.hpp"
+#include "escape_report.hpp"
 #include "rti_controller.hpp"
 #include "scenario_file.hpp"
 #include "summary.hpp"
@@ -21,7 +22,10 @@ flight::ScenarioSummary fly(const std::string& name) {
       flight::load_scenario(std::string(OCPGEN_SOURCE_DIR) + "/examples/scenarios/" + name + ".scn");
   auto solver = std::make_unique<::aircraft::Solver>();
   flight::RtiController<::aircraft::Solver> controller(*solver, "nmpc");
-  return flight::summarize(scenario, flight::simulate(scenario, controller));
+  const flight::RunRecord run = flight::simulate(scenario, controller);
+  flight::WindField wind;
+  wind.steady = scenario.wind;
+  return flight::summarize(scenario, run, flight::escape_figures(scenario, run, wind));
 }
 
 const flight::CheckResult* find_check(const flight::ScenarioSummary& s, const std::string& prefix) {
@@ -59,13 +63,28 @@ TEST(AircraftScenarios, AileronFailureRecoversLevelFlight) {
   EXPECT_TRUE(find_check(s, "rate-within-bound")->passed);
 }
 
-// The second ball is cleared (min |p - pO| / RO >= 1), whatever happens at the first.
-TEST(AircraftScenarios, ObstaclesClearsBallTwo) {
+// Revealed at 3.0 s (2.5 s before ball 1's surface), both balls are avoided: ball 2 cleared
+// (min |p - pO| / RO >= 1), ball 1 entered by at most 10 % of its radius.
+TEST(AircraftScenarios, ObstaclesAvoidsBallTwoAndEntersBallOneByAtMostTenPercent) {
   const auto s = fly("obstacles");
-  EXPECT_FALSE(s.diverged);
+  expect_every_check_passes(s);
   ASSERT_EQ(s.obstacle_min_ratio.size(), 2u);
   EXPECT_GE(s.obstacle_min_ratio[1], 1.0);
-  EXPECT_EQ(s.nonzero_status, 0);
+  EXPECT_GE(s.obstacle_min_ratio[0], 0.9);
+  ASSERT_EQ(s.escapes.size(), 1u);  // reported: the plant could get 1.13 R away at best
+  EXPECT_GT(s.escapes[0].best, 1.0);
+}
+
+// Revealed at the paper's 3.5 s, no control avoids ball 1 (the plant's best escape is about
+// 0.66 R); the controller gets at least 85 % of the best escape's distance and clears ball 2.
+TEST(AircraftScenarios, ObstaclesLateGetsWithinFifteenPercentOfThePlantsBestEscape) {
+  const auto s = fly("obstacles-late");
+  expect_every_check_passes(s);
+  ASSERT_EQ(s.escapes.size(), 1u);
+  EXPECT_LT(s.escapes[0].best, 0.9);
+  EXPECT_NEAR(s.escapes[0].flown_by_plant, s.escapes[0].best, 2e-3);
+  EXPECT_GE(s.escapes[0].ratio, 0.85);
+  EXPECT_GE(s.obstacle_min_ratio[1], 1.0);
 }
 
 // Through inverted flight at above 15 m/s and back, upright and on the final straight, the
@@ -76,15 +95,6 @@ TEST(AircraftScenarios, FlipCompletesWithinTheEnvelope) {
   expect_every_check_passes(s);
   ASSERT_NE(find_check(s, "envelope-within"), nullptr);
   EXPECT_LE(find_check(s, "envelope-within")->value, 1.02);
-}
-
-// Known gap (docs/scenarios.md, "Ball 1 is out of reach"): the plant itself cannot get further
-// than about 0.66 of the radius from ball 1 after its reveal (tests/sim/obstacle_reach_test.cpp);
-// the controller reaches about 0.6. Disabled until the spec's timing or threshold is revisited.
-TEST(AircraftScenarios, DISABLED_ObstaclesEntersBallOneByAtMostTenPercent) {
-  const auto s = fly("obstacles");
-  ASSERT_EQ(s.obstacle_min_ratio.size(), 2u);
-  EXPECT_GE(s.obstacle_min_ratio[0], 0.9);
 }
 
 }  // namespace
