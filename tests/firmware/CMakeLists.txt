@@ -3,6 +3,11 @@
 # with the host twin's; the image checked for heap, exception and RTTI support; its worst-case
 # stack from the compiler's stack usage and call graph. Skipped (with a message) without the
 # cross compiler, QEMU or Python.
+# Host test: the solver's memory part by part (the table in docs/firmware.md).
+if(TARGET aircraft_solver)
+  ocpgen_add_test(firmware_solver_memory_test SOURCES solver_memory_test.cpp LIBS aircraft_solver)
+endif()
+
 find_program(OCPGEN_ARM_GXX arm-none-eabi-g++)
 find_program(OCPGEN_ARM_NM arm-none-eabi-nm)
 find_program(OCPGEN_ARM_READELF arm-none-eabi-readelf)
@@ -38,7 +43,6 @@ target_include_directories(firmware_host_steps PRIVATE ${PROJECT_SOURCE_DIR}/fir
 target_link_libraries(firmware_host_steps PRIVATE aircraft_solver)
 target_compile_options(firmware_host_steps PRIVATE -fno-exceptions -fno-rtti)
 ocpgen_warnings(firmware_host_steps)
-add_dependencies(firmware_host_steps ocpgen_firmware_image)
 
 add_test(NAME firmware_image_has_no_heap_exceptions_or_rtti
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/image_symbols.py

@@ -39,7 +39,9 @@ def steps(text):
 def run_qemu(qemu, image):
     cmd = [qemu, "-M", "mps2-an500", "-nographic", "-semihosting-config",
            "enable=on,target=native", "-icount", "shift=0", "-kernel", image]
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=240)
+    # without a semihosting chardev QEMU writes the guest's console output to its stderr
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                       timeout=240)
     return r.returncode, r.stdout
 
 
