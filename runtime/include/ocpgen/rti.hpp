@@ -112,6 +112,9 @@ class RtiSolver {
   std::array<Control, N> u_trial_;
   std::array<std::array<double, nh>, N> h_{};
   std::array<double, nhN> hN_{};
+  // the residual Jacobian of one node at a time (rti_linearisation.hpp): here, not on the stack
+  std::array<double, (M::ny * (nx + nu) > M::nyN * nx ? M::ny * (nx + nu) : M::nyN * nx)>
+      residual_jacobian_{};
   bool prepared_ = false;  // qp_ holds the linearisation at the current iterate
   bool curvature_in_qp_ = false;      // qp_'s Hessian blocks hold the path rows' curvature
   bool curvature_projected_ = false;  // ... with its indefinite node blocks projected

@@ -17,12 +17,12 @@ namespace rti_detail {
 
 // H = J' diag(w) J and g = J' diag(w) r of 1/2 sum_i w_i r_i^2, formed row by row from the
 // nonzeros of each row of J (ny x nw): tracking residuals (x - x_ref, u - u_ref) have one nonzero
-// per row, so this is a few hundred products where the dense J' W J is ny nw^2. H is written in
-// full, exactly symmetric.
-template <int ny, int nw>
-void gauss_newton(const qp::Vec<ny>& r, const qp::Vec<ny>& w, const qp::Mat<ny, nw>& J,
-                  qp::Mat<nw, nw>& H, qp::Vec<nw>& g) noexcept {
-  H.setZero();
+// per row, so this is a few hundred products where the dense J' W J is ny nw^2. Each product
+// goes to add_h(a, b, t) for both H(a, b) and H(b, a) (a < b), so H is exactly symmetric; H and g
+// start at zero (the caller's).
+template <int ny, int nw, class Jacobian, class AddH>
+void gauss_newton(const qp::Vec<ny>& r, const qp::Vec<ny>& w, const Jacobian& J, AddH&& add_h,
+                  qp::Vec<nw>& g) noexcept {
   g.setZero();
   std::array<int, nw> nonzero{};
   for (int i = 0; i < ny; ++i) {
@@ -34,11 +34,11 @@ void gauss_newton(const qp::Vec<ny>& r, const qp::Vec<ny>& w, const qp::Mat<ny, 
       const int ja = nonzero[a];
       const double wJa = w(i) * J(i, ja);
       g(ja) += wJa * r(i);
-      H(ja, ja) += wJa * J(i, ja);
+      add_h(ja, ja, wJa * J(i, ja));
       for (int b = a + 1; b < count; ++b) {
         const double t = wJa * J(i, nonzero[b]);
-        H(ja, nonzero[b]) += t;
-        H(nonzero[b], ja) += t;
+        add_h(ja, nonzero[b], t);
+        add_h(nonzero[b], ja, t);
       }
     }
   }
@@ -70,15 +70,22 @@ bool RtiSolver<M>::stage_cost_blocks(int k) noexcept {
   constexpr int nw = nx + nu;
   const double* p = p_[k].data();
   qp::Vec<ny> r, w;
-  qp::Mat<ny, nw> J;  // [Jx Ju]
+  Eigen::Map<qp::Mat<ny, nw>> J(residual_jacobian_.data());  // [Jx Ju]
   M::stage_residual(x_[k].data(), u_[k].data(), p, r.data(), J.data(), J.data() + ny * nx);
   M::stage_weights(p, w.data());
-  qp::Mat<nw, nw> H;
   qp::Vec<nw> g;
-  rti_detail::gauss_newton(r, w, J, H, g);
-  qp_.Q[k] = H.template topLeftCorner<nx, nx>();
-  qp_.S[k] = H.template bottomLeftCorner<nu, nx>();
-  qp_.R[k] = H.template bottomRightCorner<nu, nu>();
+  // H = [Q S'; S R] straight into the QP's blocks (its upper-right block S' is not stored)
+  auto& Q = qp_.Q[k];
+  auto& S = qp_.S[k];
+  auto& R = qp_.R[k];
+  Q.setZero();
+  S.setZero();
+  R.setZero();
+  rti_detail::gauss_newton<ny, nw>(r, w, J, [&](int a, int b, double t) {
+    if (a < nx && b < nx) Q(a, b) += t;
+    else if (a >= nx && b < nx) S(a - nx, b) += t;
+    else if (a >= nx) R(a - nx, b - nx) += t;
+  }, g);
   qp_.q[k] = g.template head<nx>();
   qp_.r[k] = g.template tail<nu>();
   qp_.Q[k].diagonal().array() += options_.hessian_regularisation;
@@ -91,10 +98,13 @@ bool RtiSolver<M>::terminal_cost_blocks() noexcept {
   constexpr int nyN = M::nyN;
   const double* p = p_[N].data();
   qp::Vec<nyN> r, w;
-  qp::Mat<nyN, nx> Jx;
+  Eigen::Map<qp::Mat<nyN, nx>> Jx(residual_jacobian_.data());
   M::terminal_residual(x_[N].data(), p, r.data(), Jx.data());
   M::terminal_weights(p, w.data());
-  rti_detail::gauss_newton(r, w, Jx, qp_.Q[N], qp_.q[N]);
+  auto& Q = qp_.Q[N];
+  Q.setZero();
+  rti_detail::gauss_newton<nyN, nx>(r, w, Jx, [&](int a, int b, double t) { Q(a, b) += t; },
+                                    qp_.q[N]);
   qp_.Q[N].diagonal().array() += options_.hessian_regularisation;
   return all_finite(r.data(), nyN) && all_finite(Jx.data(), nyN * nx) && all_finite(w.data(), nyN);
 }

@@ -153,4 +153,40 @@ inline void gemv(const double* __restrict a, const double* __restrict x, double*
 }
 #endif
 
+// y[j] (+)= sum_l a(l, j) x[l] for j < cols: a' x with a (depth x cols, leading dimension lda)
+// read in place, one dot product per column. Any row count: it reads the QP's unpadded blocks.
+#if defined(__AVX512F__)
+// Whole registers of the column and of x, multiplied lane by lane, then the lanes and the
+// remaining rows summed: a sequential sum would run at one FMA latency per row (the transposed
+// products were 1.45x the solve time of the stored-transpose kernels that way).
+template <int depth, int cols, int lda, bool add>
+inline void gemv_transposed(const double* __restrict a, const double* __restrict x,
+                            double* __restrict y) noexcept {
+  constexpr int whole = depth / kRowBlock * kRowBlock;
+  for (int j = 0; j < cols; ++j) {
+    Pack acc{}, al, xl;
+    for (int l = 0; l < whole; l += kRowBlock) {
+      load(al, a + l + lda * j);
+      load(xl, x + l);
+      acc += al * xl;
+    }
+    double s = add ? y[j] : 0.0;
+    for (int r = 0; r < kRowBlock; ++r) s += acc[r];
+    for (int l = whole; l < depth; ++l) s += a[l + lda * j] * x[l];
+    y[j] = s;
+  }
+}
+#else
+// summed in the order of l, as a column-by-column product with a' would
+template <int depth, int cols, int lda, bool add>
+inline void gemv_transposed(const double* __restrict a, const double* __restrict x,
+                            double* __restrict y) noexcept {
+  for (int j = 0; j < cols; ++j) {
+    double s = add ? y[j] : 0.0;
+    for (int l = 0; l < depth; ++l) s += a[l + lda * j] * x[l];
+    y[j] = s;
+  }
+}
+#endif
+
 }  // namespace ocpgen::qp::kernel

@@ -5,7 +5,7 @@
 // (Frison & Diehl 2020). One factorisation per iteration serves both the predictor and the
 // corrector right-hand sides. All workspace lives in the object; nothing is allocated.
 //
-// The object is large (about 2x the QP data): keep it static or inside one owning object.
+// The object is large (about the size of the QP data): keep it static or inside one owning object.
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <array>
@@ -66,7 +66,7 @@ class RiccatiIpm {
   static constexpr int ncN = dm.nbx + dm.ngN;         // stacked rows of stage N
   static constexpr int nz = nu + nx;                  // stage variables z = [u; x]
   // row counts padded to whole SIMD registers for the Riccati products (padding rows are zero).
-  // Matrices whose rows are indexed by z (RSQ, Jt, H) hold u in rows 0..nu-1 and x from row xo,
+  // Matrices whose rows are indexed by z (Jt, H) hold u in rows 0..nu-1 and x from row xo,
   // the first register block after u: the x columns of H then start at whole register blocks
   // (its lower-triangle tiles skip the zero rows) and H_xu, H_xx are read aligned.
   static constexpr int nxp = kernel::padded(nx), xo = kernel::padded(nu), nzp = xo + nxp;
@@ -86,8 +86,7 @@ class RiccatiIpm {
   using VecCN = Vec<ncN>;
   using VecZ = Vec<nz>;
   static constexpr int nj = nx + dm.ng;  // rows of J = [B A; D C]: dynamics, then general rows
-  static constexpr int njp = kernel::padded(nj);
-  using VecJ = Vec<njp>;
+  using VecJ = Vec<nj>;
 
   static bool data_finite(const OcpQp<dm>& qp) noexcept;
   static void make_safe(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexcept;
@@ -95,7 +94,10 @@ class RiccatiIpm {
   bool load(const OcpQp<dm>& qp) noexcept;
   double linear_cost_scale(const OcpQp<dm>& qp) const noexcept;
   void start(const OcpQp<dm>& qp, const OcpQpSolution<dm>& sol) noexcept;
-  VecJ stage_product(int k, const VecU& u, const VecX& x) const noexcept;
+  static VecJ stage_product(const OcpQp<dm>& qp, int k, const VecU& u, const VecX& x) noexcept;
+  // [B A; D C]' y into the u rows (0..nu-1) and x rows (from xo) of out, for y = [y_dyn; y_g]
+  static void jacobian_transposed(const OcpQp<dm>& qp, int k, const double* y_dyn, const double* y_g,
+                                  Vec<nzp>& out) noexcept;
   VecC stage_rows(const OcpQp<dm>& qp, int k, const VecX& x, const VecU& u,
                   const VecJ& Jz) const noexcept;
   VecC stage_rows(const OcpQp<dm>& qp, int k, const VecX& x, const VecU& u) const noexcept;
@@ -104,6 +106,8 @@ class RiccatiIpm {
   bool infeasibility_certified(const OcpQp<dm>& qp) const noexcept;
   void build_gradients(const OcpQp<dm>& qp) noexcept;
   void add_box_weights(const OcpQp<dm>& qp, int k, Mat<nzp, nz>& H) const noexcept;
+  void load_stage(const OcpQp<dm>& qp, int k) noexcept;
+  void stage_cost_gradient(const OcpQp<dm>& qp, int k) noexcept;
   bool factorise(const OcpQp<dm>& qp) noexcept;
   void solve_newton(const OcpQp<dm>& qp) noexcept;
   double max_step() const noexcept;
@@ -117,17 +121,15 @@ class RiccatiIpm {
   double n_ineq_ = 0.0;
   double data_size_ = 1.0;         // max(1, |x0|, |b|, finite bounds), set by load
   double ray_residual_ = 0.0;      // l1 norm of J' y in (u, x) at the iterate (evaluate_residuals)
-  // stage data stacked in z = [u; x] (copied by load): one product per Riccati step instead of
-  // one per block; RSQ = [R S; S' Q] and Jt = [B A; D C]' = [BAt DCt], rows in the layout of nzp
-  // (x from row xo, the other rows zero);
-  // J = [B A; D C] itself (rows padded to njp) for the products J z: one register-blocked
-  // product instead of nx + ng dot products
+  // Nothing of the QP is copied per stage: the products read A, B, C, D, Q, S, R in place. Only
+  // the Riccati step of one stage at a time stacks its data in z = [u; x], rows in the layout of
+  // nzp (x from row xo, the other rows zero), for the register-blocked product
+  // H = [R S; S' Q] + Jt [P [B A]; diag(w) [D C]] with Jt = [B A; D C]'. Kept here, not on the
+  // stack (about 23 KB for the aircraft, beyond a firmware stack).
   static constexpr int nxg = nxp > nj ? nxp : nj;  // rows of [P [B A]; diag(w) [D C]]
-  std::array<Mat<nzp, nz>, N> RSQ_;
-  std::array<Mat<nzp, nj>, N> Jt_;
-  std::array<Mat<njp, nz>, N> J_;
-  const double* BAt(int k) const noexcept { return Jt_[k].data(); }
-  const double* DCt(int k) const noexcept { return Jt_[k].data() + nzp * nx; }
+  Mat<nzp, nj> Jt_;
+  Mat<nxg, nz> PBA_WDC_;
+  Mat<nzp, nz> H_;
   // iterate (x_[0] = x0 throughout)
   std::array<VecX, N + 1> x_;
   std::array<VecU, N> u_;

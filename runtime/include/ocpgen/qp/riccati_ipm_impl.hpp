@@ -99,26 +99,6 @@ template <Dims dm>
 bool RiccatiIpm<dm>::load(const OcpQp<dm>& qp) noexcept {
   bool consistent = true;
   for (int k = 0; k < N; ++k) {
-    auto& RSQ = RSQ_[k];
-    RSQ.template middleRows<xo - nu>(nu).setZero();
-    RSQ.template bottomRows<nzp - xo - nx>().setZero();
-    RSQ.template topRows<nu>() << qp.R[k], qp.S[k];
-    RSQ.template middleRows<nx>(xo) << qp.S[k].transpose(), qp.Q[k];
-    // J by whole columns (vectorised copies), then one transposition for Jt, instead of
-    // transposing A, B, C, D into Jt and Jt back into J (load: 870 -> 740 ns per aircraft stage)
-    auto& J = J_[k];
-    J.template bottomRows<njp - nj>().setZero();
-    J.template topLeftCorner<nx, nu>() = qp.B[k];
-    J.template block<nx, nx>(0, nu) = qp.A[k];
-    if constexpr (dm.ng > 0) {
-      J.template block<dm.ng, nu>(nx, 0) = qp.D[k];
-      J.template block<dm.ng, nx>(nx, nu) = qp.C[k];
-    }
-    auto& Jt = Jt_[k];
-    Jt.template middleRows<xo - nu>(nu).setZero();
-    Jt.template bottomRows<nzp - xo - nx>().setZero();
-    Jt.template topRows<nu>() = J.template topLeftCorner<nj, nu>().transpose();
-    Jt.template middleRows<nx>(xo) = J.template block<nj, nx>(0, nu).transpose();
     VecC lower, upper, present = VecC::Ones();
     lower << qp.lbx[k], qp.lbu[k], qp.lg[k];
     upper << qp.ubx[k], qp.ubu[k], qp.ug[k];
@@ -162,15 +142,33 @@ double RiccatiIpm<dm>::linear_cost_scale(const OcpQp<dm>& qp) const noexcept {
   return s;
 }
 
-// [B A; D C] [u; x]: the dynamics rows, then the general rows of stage k (padding rows 0)
+// [B A; D C] [u; x]: the dynamics rows, then the general rows of stage k, from the QP's blocks
+// column by column (each entry sums over u, then x)
 template <Dims dm>
-auto RiccatiIpm<dm>::stage_product(int k, const VecU& u, const VecX& x) const noexcept
-    -> VecJ {
-  // by its column blocks, reading u and x in place instead of a stacked copy z = [u; x]
-  VecJ Jz;
-  kernel::gemv<njp, nu, njp, false>(J_[k].data(), u.data(), Jz.data());
-  kernel::gemv<njp, nx, njp, true>(J_[k].data() + njp * nu, x.data(), Jz.data());
+auto RiccatiIpm<dm>::stage_product(const OcpQp<dm>& qp, int k, const VecU& u,
+                                   const VecX& x) noexcept -> VecJ {
+  VecJ Jz = VecJ::Zero();
+  auto dyn = Jz.template head<nx>();
+  for (int l = 0; l < nu; ++l) dyn += qp.B[k].col(l) * u(l);
+  for (int l = 0; l < nx; ++l) dyn += qp.A[k].col(l) * x(l);
+  if constexpr (dm.ng > 0) {
+    auto gen = Jz.template tail<dm.ng>();
+    for (int l = 0; l < nu; ++l) gen += qp.D[k].col(l) * u(l);
+    for (int l = 0; l < nx; ++l) gen += qp.C[k].col(l) * x(l);
+  }
   return Jz;
+}
+
+template <Dims dm>
+void RiccatiIpm<dm>::jacobian_transposed(const OcpQp<dm>& qp, int k, const double* y_dyn,
+                                         const double* y_g, Vec<nzp>& out) noexcept {
+  kernel::gemv_transposed<nx, nu, nx, false>(qp.B[k].data(), y_dyn, out.data());
+  kernel::gemv_transposed<nx, nx, nx, false>(qp.A[k].data(), y_dyn, out.data() + xo);
+  if constexpr (dm.ng > 0) {
+    if (y_g == nullptr) return;
+    kernel::gemv_transposed<dm.ng, nu, dm.ng, true>(qp.D[k].data(), y_g, out.data());
+    kernel::gemv_transposed<dm.ng, nx, dm.ng, true>(qp.C[k].data(), y_g, out.data() + xo);
+  }
 }
 
 // The stacked rows [x[idxbx]; u[idxbu]; C x + D u] of stage k, given Jz = stage_product(k, u, x).
@@ -189,7 +187,7 @@ template <Dims dm>
 typename RiccatiIpm<dm>::VecC RiccatiIpm<dm>::stage_rows(const OcpQp<dm>& qp, int k,
                                                          const VecX& x,
                                                          const VecU& u) const noexcept {
-  return stage_rows(qp, k, x, u, stage_product(k, u, x));
+  return stage_rows(qp, k, x, u, stage_product(qp, k, u, x));
 }
 
 template <Dims dm>
@@ -240,15 +238,10 @@ template <Dims dm>
 void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
   double stat = 0.0, eq = 0.0, ineq = 0.0, comp = 0.0, ray_residual = 0.0;
   for (int k = 0; k < N; ++k) {
-    const VecJ Jz = stage_product(k, u_[k], x_[k]);
+    const VecJ Jz = stage_product(qp, k, u_[k], x_[k]);
     ineq_[k].residuals(stage_rows(qp, k, x_[k], u_[k], Jz));
     e_[k] = x_[k + 1] - qp.b[k] - Jz.template head<nx>();
-    Vec<nzp> RSQz;
-    kernel::gemv<nzp, nu, nzp, false>(RSQ_[k].data(), u_[k].data(), RSQz.data());
-    kernel::gemv<nzp, nx, nzp, true>(RSQ_[k].data() + nzp * nu, x_[k].data(), RSQz.data());
-    f0_[k] << RSQz.template head<nu>(), RSQz.template segment<nx>(xo);
-    f0_[k].template head<nu>() += qp.r[k];
-    f0_[k].template tail<nx>() += qp.q[k];
+    stage_cost_gradient(qp, k);
     eq = std::max(eq, e_[k].cwiseAbs().maxCoeff());
     ineq = std::max(ineq, ineq_[k].primal_residual_max());
     comp = std::max(comp, ineq_[k].complementarity_max());
@@ -256,9 +249,7 @@ void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
     // Lagrangian gradient, with the multiplier part lam_u - lam_l as gamma before linearisation
     const VecC dual = ineq_[k].lamu - ineq_[k].laml;
     Vec<nzp> r;
-    kernel::gemv<nzp, nx, nzp, false>(BAt(k), pi_[k].data(), r.data());
-    if constexpr (dm.ng > 0)
-      kernel::gemv<nzp, dm.ng, nzp, true>(DCt(k), dual.data() + dm.nbx + dm.nbu, r.data());
+    jacobian_transposed(qp, k, pi_[k].data(), dual.data() + dm.nbx + dm.nbu, r);
     for (int i = 0; i < dm.nbu; ++i) r(qp.idxbu[k](i)) += dual(dm.nbx + i);
     if (k > 0) {
       r.template segment<nx>(xo) -= pi_[k - 1];
@@ -332,6 +323,24 @@ bool RiccatiIpm<dm>::infeasibility_certified(const OcpQp<dm>& qp) const noexcept
   return ray > 0.0 && ray > options_.infeasibility_radius * size * residual;
 }
 
+// f0 = [R S; S' Q] [u; x] + [r; q] at the iterate, read from the QP's own blocks, column by column
+// (each entry sums over u, then x).
+template <Dims dm>
+void RiccatiIpm<dm>::stage_cost_gradient(const OcpQp<dm>& qp, int k) noexcept {
+  VecU fu = VecU::Zero();
+  VecX fx = VecX::Zero();
+  for (int l = 0; l < nu; ++l) {
+    fu += qp.R[k].col(l) * u_[k](l);
+    fx += qp.S[k].row(l).transpose() * u_[k](l);
+  }
+  for (int l = 0; l < nx; ++l) {
+    fu += qp.S[k].col(l) * x_[k](l);
+    fx += qp.Q[k].col(l) * x_[k](l);
+  }
+  f0_[k].template head<nu>() = fu + qp.r[k];
+  f0_[k].template tail<nx>() = fx + qp.q[k];
+}
+
 // Cost gradient (f0, from evaluate_residuals) plus J' gamma (gamma from the latest linearise),
 // without the dynamics multipliers.
 template <Dims dm>
@@ -340,10 +349,14 @@ void RiccatiIpm<dm>::build_gradients(const OcpQp<dm>& qp) noexcept {
     const VecC& g = ineq_[k].gamma;
     g_[k] = f0_[k];
     if constexpr (dm.ng > 0) {
-      Vec<nzp> jg;
-      kernel::gemv<nzp, dm.ng, nzp, false>(DCt(k), g.data() + dm.nbx + dm.nbu, jg.data());
-      g_[k].template head<nu>() += jg.template head<nu>();
-      g_[k].template tail<nx>() += jg.template segment<nx>(xo);
+      VecU ju;
+      VecX jx;
+      kernel::gemv_transposed<dm.ng, nu, dm.ng, false>(qp.D[k].data(), g.data() + dm.nbx + dm.nbu,
+                                                       ju.data());
+      kernel::gemv_transposed<dm.ng, nx, dm.ng, false>(qp.C[k].data(), g.data() + dm.nbx + dm.nbu,
+                                                       jx.data());
+      g_[k].template head<nu>() += ju;
+      g_[k].template tail<nx>() += jx;
     }
     for (int i = 0; i < dm.nbu; ++i) g_[k](qp.idxbu[k](i)) += g(dm.nbx + i);
     if (k == 0) continue;
@@ -365,6 +378,21 @@ void RiccatiIpm<dm>::add_box_weights(const OcpQp<dm>& qp, int k, Mat<nzp, nz>& H
   for (int i = 0; i < dm.nbx; ++i) H(xo + qp.idxbx[k](i), nu + qp.idxbx[k](i)) += w(i);
 }
 
+// Stage k's data in the layout of nzp: Jt_ = [B A; D C]' and H_ = [R S; S' Q] (their zero rows
+// stay zero).
+template <Dims dm>
+void RiccatiIpm<dm>::load_stage(const OcpQp<dm>& qp, int k) noexcept {
+  Jt_.template topLeftCorner<nu, nx>() = qp.B[k].transpose();
+  Jt_.template block<nx, nx>(xo, 0) = qp.A[k].transpose();
+  if constexpr (dm.ng > 0) {
+    Jt_.template block<nu, dm.ng>(0, nx) = qp.D[k].transpose();
+    Jt_.template block<nx, dm.ng>(xo, nx) = qp.C[k].transpose();
+  }
+  H_.template topRows<nu>() << qp.R[k], qp.S[k];
+  H_.template block<nx, nu>(xo, 0) = qp.S[k].transpose();
+  H_.template block<nx, nx>(xo, nu) = qp.Q[k];
+}
+
 // Backward Riccati factorisation of the condensed Newton matrix (depends on the weights w only):
 // H = [R S; S' Q] + [B A]' P [B A] + [D C]' diag(w) [D C] + box weights (lower triangle only),
 // the two products as one, Jt [P [B A]; diag(w) [D C]]; K = -H_uu^{-1} H_xu', P = H_xx + H_xu K,
@@ -384,23 +412,31 @@ bool RiccatiIpm<dm>::factorise(const OcpQp<dm>& qp) noexcept {
   }
   static_assert(xo + nxp == nzp, "H_xu and H_xx are read with nxp rows from row xo");
   // rows 0..nx-1: P_{k+1} [B A] (written with nxp rows: the padding rows of P are zero, and the
-  // rows beyond nx are overwritten by diag(w) [D C] next)
-  Mat<nxg, nz> PBA_WDC;
-  Mat<nzp, nz> H = Mat<nzp, nz>::Zero();
+  // rows beyond nx are overwritten by diag(w) [D C] next); [B A] is read transposed from Jt, its
+  // B and A read in place
+  auto& PBA_WDC = PBA_WDC_;
+  auto& H = H_;
+  // their zero rows stay zero (a NaN from a failed solve must not survive in them)
+  H.setZero();
+  Jt_.setZero();
   for (int k = N - 1; k >= 0; --k) {
-    kernel::gemm<nxp, nx, nz, nxp, njp, nxg, false, false, false>(P_[k + 1].data(),
-                                                                  J_[k].data(), PBA_WDC.data());
+    kernel::gemm<nxp, nx, nu, nxp, nx, nxg, false, false, false>(P_[k + 1].data(),
+                                                                 qp.B[k].data(), PBA_WDC.data());
+    kernel::gemm<nxp, nx, nx, nxp, nx, nxg, false, false, false>(
+        P_[k + 1].data(), qp.A[k].data(), PBA_WDC.data() + nxg * nu);
     if constexpr (dm.ng > 0) {
       const auto wg = ineq_[k].w.template tail<dm.ng>();
-      for (int j = 0; j < nz; ++j)
-        PBA_WDC.col(j).template segment<dm.ng>(nx) =
-            wg.cwiseProduct(J_[k].col(j).template segment<dm.ng>(nx));
+      for (int j = 0; j < nu; ++j)
+        PBA_WDC.col(j).template segment<dm.ng>(nx) = wg.cwiseProduct(qp.D[k].col(j));
+      for (int j = 0; j < nx; ++j)
+        PBA_WDC.col(nu + j).template segment<dm.ng>(nx) = wg.cwiseProduct(qp.C[k].col(j));
     }
-    // the u columns whole, the x columns as a lower triangle from row xo
+    // the u columns whole, the x columns as a lower triangle from row xo, onto [R S; S' Q]
+    load_stage(qp, k);
     kernel::gemm<nzp, nj, nu, nzp, nxg, nzp, false, false, true, nzp>(
-        Jt_[k].data(), PBA_WDC.data(), RSQ_[k].data(), H.data());
+        Jt_.data(), PBA_WDC.data(), H.data(), H.data());
     kernel::gemm<nxp, nj, nx, nzp, nxg, nzp, true, false, true, nzp>(
-        Jt_[k].data() + xo, PBA_WDC.data() + nxg * nu, RSQ_[k].data() + xo + nzp * nu,
+        Jt_.data() + xo, PBA_WDC.data() + nxg * nu, H.data() + xo + nzp * nu,
         H.data() + xo + nzp * nu);
     add_box_weights(qp, k, H);
     const double shift = kernel::cholesky_shifted<nu>(H.template topLeftCorner<nu, nu>(), Lr_[k]);
@@ -431,7 +467,7 @@ void RiccatiIpm<dm>::solve_newton(const OcpQp<dm>& qp) noexcept {
     Vec<nxp> Pe;
     kernel::gemv<nxp, nx, nxp, false>(P_[k + 1].data(), e_[k].data(), Pe.data());
     v = p_[k + 1] - Pe.template head<nx>();
-    kernel::gemv<nzp, nx, nzp, false>(BAt(k), v.data(), gz.data());
+    jacobian_transposed(qp, k, v.data(), nullptr, gz);
     gz.template head<nu>() += g_[k].template head<nu>();
     const VecU rbar = gz.template head<nu>();
     kff_[k] = -rbar;
@@ -446,7 +482,7 @@ void RiccatiIpm<dm>::solve_newton(const OcpQp<dm>& qp) noexcept {
     du_[k] = kff_[k];
     du_[k].noalias() += Kt_[k].template topRows<nx>().transpose().lazyProduct(dx_[k]);
     // e_ is x_{k+1} - A x - B u - b, so the linearised dynamics give dx_{k+1} = A dx + B du - e
-    const VecJ Jdz = stage_product(k, du_[k], dx_[k]);
+    const VecJ Jdz = stage_product(qp, k, du_[k], dx_[k]);
     dx_[k + 1] = Jdz.template head<nx>() - e_[k];
     ineq_[k].recover(stage_rows(qp, k, dx_[k], du_[k], Jdz));
     Vec<nxp> Pdx;
