@@ -11,6 +11,7 @@
 #include "ocpgen/rti.hpp"
 #include "oscillator.hpp"
 #include "pendulum.hpp"
+#include "speed_limit.hpp"
 
 namespace {
 
@@ -51,6 +52,26 @@ TEST(RtiAllocation, NoAllocationWithCollocation) {
       "pendulum, Radau IIA s=2");
   expect_no_allocation<test_models::Pendulum<IntegratorKind::gauss_legendre, 3, 1, 3>>(
       "pendulum, Gauss-Legendre s=3");
+}
+
+// The curvature safeguard's path: an SQP whose first QP with the path rows' curvature is
+// nonconvex (lower multipliers of 10 on a row whose curvature is 2), so its blocks are projected
+// (linalg/semidefinite_projection.hpp), then converges with the curvature.
+TEST(RtiAllocation, NoAllocationOnTheCurvatureSafeguardsPath) {
+  using M = test_models::SpeedLimit;
+  auto solver = std::make_unique<ocpgen::RtiSolver<M>>();
+  solver->options().sqp_constraint_curvature = true;
+  solver->options().rti_constraint_curvature = true;
+  solver->options().sqp_tolerance = 1e-9;
+  for (int k = 0; k < M::N; ++k) solver->multipliers().lam_lg[k](0) = 10.0;
+  const std::array<double, M::nx> x0{0.0, 0.0};
+  std::array<double, M::nu> u{};
+  const long before = ocpgen::testing::allocation_count();
+  EXPECT_EQ(solver->sqp(x0), Status::success);
+  EXPECT_EQ(solver->preparation(), Status::success);
+  EXPECT_EQ(solver->feedback(x0, u), Status::success);
+  EXPECT_EQ(ocpgen::testing::allocation_count() - before, 0);
+  EXPECT_EQ(solver->stats().curvature_projections, 1) << "the projection ran";
 }
 
 }  // namespace

@@ -15,36 +15,25 @@
 // where Gauss-Newton's smallest eigenvalue is 0), and the Riccati factorisation of the QP then
 // breaks down. The safeguard, in two steps, each counted in RtiStats: the QP is solved again with
 // every indefinite node block projected onto the positive semidefinite matrices (its negative
-// eigenvalues set to 0: acados' regularize_method PROJECT), and if that fails too, with the
-// Gauss-Newton blocks. Projection is not the first attempt: a block may be indefinite where the
-// QP's reduced Hessian is not, and there the exact curvature gives the fast local convergence
-// this term is for.
+// eigenvalues set to 0: acados' regularize_method PROJECT; heap-free, by Jacobi rotations:
+// linalg/semidefinite_projection.hpp), and if that fails too, with the Gauss-Newton blocks.
+// Projection is not the first attempt: a block may be indefinite where the QP's reduced Hessian
+// is not, and there the exact curvature gives the fast local convergence this term is for.
 //
 // sqp() can also have the rest of the Lagrangian's Hessian (RtiOptions::sqp_exact_hessian:
 // the residuals' and the dynamics' second derivatives, add_model_curvature below), on the
 // collocation map settled to convergence (integrate_settled), which its merit then evaluates too.
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <initializer_list>
 
+#include "ocpgen/linalg/semidefinite_projection.hpp"
 #include "ocpgen/rti.hpp"
 
 namespace ocpgen {
 
 namespace rti_detail {
-
-// The symmetric H with its negative eigenvalues set to 0 (the nearest positive semidefinite matrix
-// in the Frobenius norm); false if H had none.
-template <int n>
-bool project_to_semidefinite(qp::Mat<n, n>& H) noexcept {
-  const Eigen::SelfAdjointEigenSolver<qp::Mat<n, n>> eig(H);
-  if (eig.info() != Eigen::Success || eig.eigenvalues()(0) >= 0.0) return false;
-  H = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() * eig.eigenvectors().transpose();
-  H = 0.5 * (H + H.transpose()).eval();
-  return true;
-}
 
 // One shooting interval as a function of (x, u, p) alone: a collocation call runs a fixed number
 // of simplified Newton iterations from the interval's warm start, so its x_next depends on the
@@ -198,7 +187,7 @@ bool RtiSolver<M>::add_constraint_curvature(bool project) noexcept {
         H.template bottomLeftCorner<nu, nx>() += qp_.S[k];
         H.template topRightCorner<nx, nu>() += qp_.S[k].transpose();
         H.template bottomRightCorner<nu, nu>() += qp_.R[k];
-        if (project && rti_detail::project_to_semidefinite(H)) projected = true;
+        if (project && linalg::project_to_semidefinite(H)) projected = true;
         qp_.Q[k] = H.template topLeftCorner<nx, nx>();
         qp_.S[k] = H.template bottomLeftCorner<nu, nx>();
         qp_.R[k] = H.template bottomRightCorner<nu, nu>();
@@ -216,7 +205,7 @@ bool RtiSolver<M>::add_constraint_curvature(bool project) noexcept {
           return false;
         }
         H += qp_.Q[N];
-        if (project && rti_detail::project_to_semidefinite(H)) projected = true;
+        if (project && linalg::project_to_semidefinite(H)) projected = true;
         qp_.Q[N] = H;
         curvature_in_qp_ = true;
       }
