@@ -21,7 +21,7 @@ import re
 import subprocess
 import sys
 
-DEFAULT_EXCLUDE = r"curvature|semidefinite|SelfAdjointEigenSolver|Tridiagonaliz|::sqp|merit"
+DEFAULT_EXCLUDE = r"curvature|semidefinite|::sqp|merit"
 
 
 def strip(title):
