@@ -28,8 +28,12 @@ nlohmann::json campaign_figures(const RunRecord& run, const ScenarioSummary& s) 
   double z_min = 0.0;
   for (const PlantSample& p : run.samples) z_min = std::min(z_min, p.x[idx::p + 2]);
   std::vector<double> step_ms;
-  for (const StepRecord& step : run.steps)
+  nlohmann::json statuses = nlohmann::json::array();  // [t, status] of the first few failures
+  for (const StepRecord& step : run.steps) {
     step_ms.push_back(1e-6 * static_cast<double>(step.result.preparation_ns + step.result.feedback_ns));
+    const int status = step.result.failed_status != 0 ? step.result.failed_status : step.result.status;
+    if (status != 0 && statuses.size() < 5) statuses.push_back({step.t, status});
+  }
   nlohmann::json failed = nlohmann::json::array();
   for (const CheckResult& c : s.checks)
     if (!c.passed) failed.push_back(c.check);
@@ -40,6 +44,8 @@ nlohmann::json campaign_figures(const RunRecord& run, const ScenarioSummary& s) 
           {"obstacle_penetration_over_radius", penetration},  // 0: no ball entered
           {"altitude_lost_m", -z_min},  // below the start altitude at the lowest
           {"nonzero_statuses", s.nonzero_status},
+          {"restarts_after_failure", s.restarts},
+          {"first_failures", statuses},  // [t, status]: the first failed iterations, restarted or not
           {"step_time_ms", step_ms}};
 }
 
@@ -63,13 +69,14 @@ int fly_campaign_shard(const Scenario& scenario, const CampaignOptions& campaign
   for (int j = campaign.shard - 1; j < campaign.runs; j += campaign.shards) {
     const auto start = std::chrono::steady_clock::now();
     const CampaignDraw draw = draw_campaign_run(campaign.seed + static_cast<std::uint64_t>(j));
+    const Disturbances& apply = campaign.apply;
     Scenario drawn = scenario;  // the controller is told the steady wind, not the gust
-    for (int i = 0; i < 3; ++i) drawn.wind[i] += draw.steady_wind[i];
+    for (int i = 0; i < 3 && apply.wind; ++i) drawn.wind[i] += draw.steady_wind[i];
     SimulationOptions options = base;
-    options.plant.wind.gust = draw.gust;
-    options.plant.model = draw.plant;
+    if (apply.gust) options.plant.wind.gust = draw.gust;
+    if (apply.model) options.plant.model = draw.plant;
     MeasurementNoise noise(draw.noise_seed, NoiseSigmas{});
-    options.measure = [&noise](const State& x) { return noise.measure(x); };
+    if (apply.noise) options.measure = [&noise](const State& x) { return noise.measure(x); };
     const auto controller = make_nmpc_controller();
     const RunRecord run = simulate(drawn, *controller, options);
     WindField wind = options.plant.wind;
@@ -77,7 +84,10 @@ int fly_campaign_shard(const Scenario& scenario, const CampaignOptions& campaign
     const ScenarioSummary summary =
         summarize(drawn, run, escape_figures(drawn, run, wind, draw.plant));
     const auto file = out / "runs" / fmt::format("{}-{}.json", scenario.name, draw.seed);
-    std::ofstream(file) << campaign_run_json(draw, run, summary).dump(1) << "\n";
+    nlohmann::json record = campaign_run_json(draw, run, summary);
+    record["applied"] = {{"wind", apply.wind}, {"gust", apply.gust}, {"model", apply.model},
+                         {"noise", apply.noise}};
+    std::ofstream(file) << record.dump(1) << "\n";
     if (!std::filesystem::exists(file)) throw std::runtime_error("cannot write " + file.string());
     ++flown;
     const double seconds =

@@ -15,7 +15,17 @@
 
 namespace flight {
 
+// Which of the drawn disturbances a campaign applies (all by default; fewer to find which one
+// makes a draw fail). The draw itself is the same either way.
+struct Disturbances {
+  bool wind = true;   // the steady wind
+  bool gust = true;
+  bool model = true;  // the plant's coefficients
+  bool noise = true;  // the measurement noise
+};
+
 struct CampaignOptions {
+  Disturbances apply;
   int runs = 1;
   std::uint64_t seed = 1;
   int shard = 1;   // 1..shards

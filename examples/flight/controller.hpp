@@ -39,6 +39,7 @@ using Horizon = std::array<NodeData, N + 1>;
 struct ControlResult {
   Control u{};
   int status = 0;  // ocpgen::Status as an integer, 0 = success
+  int failed_status = 0;  // non-zero: the step first failed so, and the controller restarted
   int qp_iterations = 0;
   std::int64_t preparation_ns = 0;
   std::int64_t feedback_ns = 0;

@@ -84,7 +84,16 @@ int main(int argc, char** argv) {
                           ->check(CLI::Range(1, 1000000));
   app.add_option("--seed", campaign.seed, "the campaign's first seed: run j uses seed + j")->needs(runs_option);
   app.add_option("--shard", shard, "i/n: fly the runs j with j mod n = i - 1")->needs(runs_option);
+  std::vector<std::string> disturbances{"wind", "gust", "model", "noise"};
+  app.add_option("--disturbances", disturbances,
+                 "the drawn disturbances a campaign applies (default: all of wind gust model noise)")
+      ->check(CLI::IsMember({"wind", "gust", "model", "noise"}))
+      ->needs(runs_option);
   if (const auto exit_code = flight::parse_or_exit_code(app, argc, argv)) return *exit_code;
+  const auto applies = [&](const char* d) {
+    return std::find(disturbances.begin(), disturbances.end(), d) != disturbances.end();
+  };
+  campaign.apply = {applies("wind"), applies("gust"), applies("model"), applies("noise")};
   if (!parse_shard(shard, campaign)) {
     fmt::print(stderr, "flight_sim: error: --shard wants i/n with 1 <= i <= n, got '{}'\n", shard);
     return 2;

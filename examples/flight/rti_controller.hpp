@@ -44,6 +44,8 @@ struct RtiControllerOptions {
   int initial_sqp_iterations = 3;  // > 0: sqp(x0) with this many iterations before the first step
   int event_sqp_iterations = 10;   // > 0: the same when the horizon's obstacle flags change
   bool clear_obstacles_in_guess = true;  // before the event SQP: positions moved out of the balls
+  // After a non-zero status: re-initialise the iterate as at the first step and iterate again.
+  bool restart_after_failure = true;
 };
 
 namespace detail {
@@ -70,6 +72,30 @@ class RtiController final : public Controller {
       run_sqp(x, options_.event_sqp_iterations);
     }
     last_active_ = horizon[N].obstacle_active;
+    ControlResult r = iterate(x);
+    if (r.status != 0 && options_.restart_after_failure) {
+      // The iterate after a failed step may hold NaN or garbage that every later step inherits:
+      // start again from the reference as at the first step, and report what the retry gave.
+      const auto t0 = std::chrono::steady_clock::now();
+      initialise(x, horizon);
+      const std::int64_t restart_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                          std::chrono::steady_clock::now() - t0)
+                                          .count();
+      const int failed = r.status;
+      const std::int64_t spent = r.preparation_ns + r.feedback_ns + restart_ns;
+      r = iterate(x);
+      r.failed_status = failed;
+      r.preparation_ns += spent;
+    }
+    solver_.shift();
+    return r;
+  }
+
+ private:
+  using Model = decltype(detail::model_of(std::declval<Solver&>()));
+
+  // One real-time iteration at x: preparation() and feedback(), timed; node 0's slacks.
+  ControlResult iterate(const State& x) {
     using clock = std::chrono::steady_clock;
     ControlResult r;
     const auto t0 = clock::now();
@@ -86,12 +112,8 @@ class RtiController final : public Controller {
     for (int j = 0; j < 7; ++j) r.envelope_slack[j] = std::max(qp.sl[0][j], qp.su[0][j]);
     for (int j = 0; j < max_obstacles; ++j)
       r.obstacle_slack[j] = std::max(qp.sl[0][7 + j], qp.su[0][7 + j]);
-    solver_.shift();
     return r;
   }
-
- private:
-  using Model = decltype(detail::model_of(std::declval<Solver&>()));
 
   // Surfaces still and thrust held at every interval; the states as the options say. A failed
   // initial SQP solve leaves its iterate, which the first real-time iteration starts from.

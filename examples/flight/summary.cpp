@@ -174,6 +174,7 @@ ScenarioSummary summarize(const Scenario& scenario, const RunRecord& run,
     feed.push_back(step.result.feedback_ns * 1e-6);
     iters.push_back(step.result.qp_iterations);
     if (step.result.status != 0) ++s.nonzero_status;
+    if (step.result.failed_status != 0) ++s.restarts;
   }
   s.preparation_ms = median_max(prep);
   s.feedback_ms = median_max(feed);

@@ -47,6 +47,7 @@ struct ScenarioSummary {
   std::optional<double> time_to_wings_level;           // |e3 - 1z| < 0.1 after the failure, s
   MedianMax preparation_ms, feedback_ms, qp_iterations;
   int nonzero_status = 0;
+  int restarts = 0;  // steps whose first iteration failed and the controller restarted
   std::vector<CheckResult> checks;
   bool passed = true;  // every check passed and the run did not diverge
 };

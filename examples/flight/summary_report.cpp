@@ -111,6 +111,7 @@ nlohmann::json summary_object(const ScenarioSummary& s) {
   j["feedback_time_ms"] = mm(s.feedback_ms);
   j["qp_iterations"] = mm(s.qp_iterations);
   j["nonzero_solver_statuses"] = s.nonzero_status;
+  j["solver_restarts_after_failure"] = s.restarts;
   j["checks"] = json::array();
   for (const CheckResult& c : s.checks)
     j["checks"].push_back({{"check", c.check}, {"value", number(c.value)}, {"limit", number(c.limit)},

@@ -1,6 +1,8 @@
 // The flight_sim program end to end on a shortened run, and the figures from its output.
 #include <gtest/gtest.h>
 
+#include "flight_sim_program.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -14,23 +16,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string program = std::string(OCPGEN_BINARY_DIR) + "/examples/flight/flight_sim";
-const std::string scenarios = std::string(OCPGEN_SOURCE_DIR) + "/examples/scenarios";
+using flight_sim_program::run;
+using flight_sim_program::scenarios;
+
+fs::path fresh_folder(const std::string& name) { return flight_sim_program::fresh_folder("cli_" + name); }
 
 std::string read(const fs::path& file) {
   std::ifstream in(file);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-int run(const std::string& arguments) {
-  const int status = std::system((program + " " + arguments + " > /dev/null 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-fs::path fresh_folder(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("flight_sim_cli_test_" + name);
-  fs::remove_all(dir);
-  return dir;
 }
 
 TEST(FlightSimCli, WritesTheTimeSeriesAndTheSummary) {

@@ -21,8 +21,8 @@ std::string error_of(const std::string& text) {
 
 const std::string header = "name x\nduration 10\nairspeed 50\n";  // lines 1-3
 
-TEST(ScenarioFile, TheFourPaperScenariosLoad) {
-  for (const std::string name : {"uturn", "flip", "aileron-failure", "obstacles"}) {
+TEST(ScenarioFile, TheFiveScenariosLoad) {
+  for (const std::string name : {"uturn", "flip", "aileron-failure", "obstacles", "obstacles-late"}) {
     const Scenario s =
         load_scenario(std::string(OCPGEN_SOURCE_DIR) + "/examples/scenarios/" + name + ".scn");
     EXPECT_EQ(s.name, name);
@@ -90,6 +90,22 @@ TEST(ScenarioFile, ErrorsNameFileAndLine) {
   EXPECT_EQ(error_of(header + "line\nobstacle 0 0 0 0 1\nobstacle 0 0 0 0 1\n"
                               "obstacle 0 0 0 0 1\nobstacle 0 0 0 0 1\n"),
             "bad.scn:8: error: at most 3 obstacles (the solver's NO)");
+  EXPECT_EQ(error_of(header + "line\nobstacle 1 0 0 0 5\ncheck escape-ratio 1 0.8\n"),
+            "bad.scn:6: error: check escape-ratio needs a 'best-escape 1' line before it");
+  EXPECT_EQ(error_of(header + "line\nbest-escape 1 4\n"),
+            "bad.scn:5: error: best-escape: no obstacle number 1 (declare obstacles before their "
+            "checks)");
+}
+
+TEST(ScenarioFile, BestEscapeAndItsCheckReferToAnObstacle) {
+  std::istringstream in(header + "line\nobstacle 1 0 0 0 5\nobstacle 2 9 0 0 5\nbest-escape 2 3.5\n"
+                        "check escape-ratio 2 0.8\n");
+  const Scenario s = parse_scenario(in, "ok.scn");
+  ASSERT_EQ(s.escapes.size(), 1u);
+  EXPECT_EQ(s.escapes[0].obstacle, 1);
+  EXPECT_EQ(s.escapes[0].window, 3.5);
+  ASSERT_EQ(s.checks.size(), 1u);
+  EXPECT_EQ(s.checks[0].kind, Check::Kind::escape_ratio);
 }
 
 TEST(ScenarioFile, ReportsWhatIsMissingAtTheLastLine) {

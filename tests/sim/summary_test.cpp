@@ -143,6 +143,25 @@ TEST(Summary, FinalChecksOnTheLastSample) {
   EXPECT_TRUE(s.checks[4].passed);
 }
 
+TEST(Summary, EscapeRatioCheckComparesWithTheGivenBestEscape) {
+  const Scenario sc = parse(
+      "name s\nduration 4\nairspeed 50\nline\nobstacle 1 100 0 0 10\nbest-escape 1 2\n"
+      "check escape-ratio 1 0.85\n");
+  const RunRecord run = straight_run(5);
+  EscapeFigure e;
+  e.best = 0.6, e.controller = 0.54, e.ratio = 0.9;
+  const ScenarioSummary passed = summarize(sc, run, {e});
+  ASSERT_EQ(passed.checks.size(), 1u);
+  EXPECT_TRUE(passed.checks[0].passed);
+  EXPECT_EQ(passed.checks[0].value, 0.9);
+  e.ratio = 0.8;
+  EXPECT_FALSE(summarize(sc, run, {e}).checks[0].passed);
+  EXPECT_FALSE(summarize(sc, run).checks[0].passed);  // no best escape computed: fails
+  const nlohmann::json j = summary_object(passed);
+  EXPECT_EQ(j["best_escapes"][0]["controller_over_best"].get<double>(), 0.9);
+  EXPECT_NE(summary_markdown({passed}).find("## Best escapes"), std::string::npos);
+}
+
 TEST(SummaryReport, JsonIsKeyedByScenarioAndMarkdownHasOneRowEach) {
   const ScenarioSummary a =
       summarize(parse("name a\nduration 4\nairspeed 50\nline\n"), straight_run(5, "a"));
