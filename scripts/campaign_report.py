@@ -76,6 +76,8 @@ def scenario_report(runs):
                          "max": float(steps.max())},
         "nonzero_statuses": sum(x["nonzero_statuses"] for x in f),
         "runs_with_nonzero_status": sum(x["nonzero_statuses"] > 0 for x in f),
+        "restarts_after_failure": sum(x["restarts_after_failure"] for x in f),
+        "runs_with_restarts": sum(x["restarts_after_failure"] > 0 for x in f),
         "failing_runs": [{"seed": r["draw"]["seed"], "failed_checks": r["figures"]["failed_checks"],
                           "draw": r["draw"]} for r in runs if not r["figures"]["completes"]],
     }
@@ -86,11 +88,13 @@ def markdown(report, runs):
           "Each run: steady wind (<= 3 m/s, told to the controller), a 1-cosine gust (<= 5 m/s, "
           "random direction, start and length 1-5 s, not told), the plant's mass, inertia, CLa, "
           "CD0 and moment coefficients each within +-10 % (the controller keeps the nominal "
-          "model), state measurement noise (0.5 m, 0.2 m/s, 0.5 deg, 0.5 deg/s, 1 sigma).", "",
+          "model), state measurement noise (0.5 m, 0.2 m/s, 0.5 deg, 0.5 deg/s, 1 sigma). "
+          "Step time: preparation + feedback, including a restart's SQP after a failed "
+          "iteration. Altitude lost: the start altitude minus the lowest of the run.", "",
           "| scenario | runs | complete | max envelope / physical | worst ball penetration / R "
           "| altitude lost, median / max (m) | step time median / p99 / max (ms) "
-          "| non-zero statuses (runs) |",
-          "|---|---|---|---|---|---|---|---|"]
+          "| non-zero statuses (runs) | restarts after a failure (runs) |",
+          "|---|---|---|---|---|---|---|---|---|"]
     for name, r in report.items():
         t, a = r["step_time_ms"], r["altitude_lost_m"]
         md.append(f"| `{name}` | {r['runs']} | {r['complete']} | "
@@ -98,7 +102,8 @@ def markdown(report, runs):
                   f"{r['worst_obstacle_penetration_over_radius']:.3f} | "
                   f"{a['median']:.1f} / {a['max']:.1f} | "
                   f"{t['median']:.2f} / {t['p99']:.2f} / {t['max']:.2f} | "
-                  f"{r['nonzero_statuses']} ({r['runs_with_nonzero_status']}) |")
+                  f"{r['nonzero_statuses']} ({r['runs_with_nonzero_status']}) | "
+                  f"{r['restarts_after_failure']} ({r['runs_with_restarts']}) |")
     failing = [(name, run) for name, rs in runs.items() for run in rs
                if not run["figures"]["completes"]]
     md += ["", "## Runs that do not complete", ""]
