@@ -28,6 +28,9 @@ if(TARGET ocpgen)
                      ${cartpole_dir}/cartpole_reference.cpp)
   add_custom_command(
     OUTPUT ${cartpole_files}
+    # The folder is the build's own: cleared first, so one written before ocpgen kept a manifest
+    # (which generate needs to replace a folder) does not stop the build.
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${cartpole_dir}
     COMMAND ocpgen generate ${PROJECT_SOURCE_DIR}/models/cartpole.ocp -o ${cartpole_dir}
     DEPENDS ocpgen ${PROJECT_SOURCE_DIR}/models/cartpole.ocp
     COMMENT "Generating the cart-pole solver for the tests")
@@ -37,7 +40,7 @@ if(TARGET ocpgen)
   add_dependencies(ocpgen_test_cartpole ocpgen_cartpole_generated)
 endif()
 
-foreach(unit expr ad emit qp model cli integrators rti generated ipopt ipopt_aircraft sim)
+foreach(unit expr ad emit qp model cli integrators rti generated ipopt ipopt_aircraft sim firmware docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${unit}/CMakeLists.txt)
     add_subdirectory(${unit})
   endif()
