@@ -107,6 +107,17 @@ std::string printable(const std::string& line) {
   return out;
 }
 
+// A long line (a generated or hostile file can hold megabytes in one) is quoted as a window
+// around the column, so each error stays one screen line; returns the text and the caret column.
+std::pair<std::string, std::size_t> excerpt(const std::string& line, int column) {
+  constexpr std::size_t width = 120, before = 60;
+  const std::size_t at = column > 0 ? static_cast<std::size_t>(column) : 1;
+  if (line.size() <= width) return {line, at};
+  const std::size_t start = at > before ? at - before : 0;
+  std::string shown = (start > 0 ? "..." : "") + line.substr(start, width) + (start + width < line.size() ? "..." : "");
+  return {shown, at - start + (start > 0 ? 3 : 0)};
+}
+
 }  // namespace
 
 std::string Diagnostics::render(const SourceFiles& files) const {
@@ -120,10 +131,10 @@ std::string Diagnostics::render(const SourceFiles& files) const {
     out += fmt::format("{}:{}:{}: {}: {}\n", d.where.file, d.where.line, d.where.column, kind, d.message);
     std::string line = printable(files.line(d.where.file, d.where.line));
     if (line.empty()) continue;
+    auto [shown, column] = excerpt(line, d.where.column);
     std::string caret;
-    for (int i = 0; i + 1 < d.where.column && i < static_cast<int>(line.size()); ++i)
-      caret += line[static_cast<std::size_t>(i)] == '\t' ? '\t' : ' ';
-    out += fmt::format("  {}\n  {}^\n", line, caret);
+    for (std::size_t i = 0; i + 1 < column && i < shown.size(); ++i) caret += shown[i] == '\t' ? '\t' : ' ';
+    out += fmt::format("  {}\n  {}^\n", shown, caret);
   }
   if (too_many()) out += fmt::format("too many errors ({}), stopping\n", errors_);
   return out;

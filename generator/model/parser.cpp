@@ -249,8 +249,17 @@ class Parser {
     s.from = expression();
     expect(TokenKind::dotdot, "'..'");
     s.to = expression();
+    // Loops in loops recurse here (and in every later pass): bounded like expressions.
+    if (loops_ >= max_nesting) error(peek(), fmt::format("loops nested deeper than {} levels", max_nesting));
     expect(TokenKind::lbrace, "'{'");
-    s.body = statements(true);
+    {
+      ++loops_;
+      struct Close {
+        int& loops;
+        ~Close() { --loops; }
+      } close{loops_};
+      s.body = statements(true);
+    }
     expect(TokenKind::rbrace, "'}'");
     s.comment = end_of_statement();
     out.push_back(std::move(s));
@@ -364,17 +373,31 @@ class Parser {
     return n;
   }
 
-  // A chain a + b + c ... nests to the left: its length counts as nesting too (every later pass
-  // recurses over the tree).
-  void chain_link(int& links) {
-    if (++links > max_nesting) error(peek(), fmt::format("expression longer than {} operations in a row", max_nesting));
-  }
+  // A chain a + b + c ... nests to the left, so each link is one more level of the tree, as a
+  // parenthesis is (every later pass recurses over the tree): the links count into the nesting of
+  // everything parsed after them in the chain, and are given back when the chain ends.
+  class Chain {
+   public:
+    explicit Chain(Parser& parser) : p_(parser) {}
+    ~Chain() { p_.depth_ -= links_; }
+    Chain(const Chain&) = delete;
+    Chain& operator=(const Chain&) = delete;
+    void link() {
+      ++links_;
+      if (++p_.depth_ > max_nesting)
+        p_.error(p_.peek(), fmt::format("expression nested deeper than {} levels", max_nesting));
+    }
+
+   private:
+    Parser& p_;
+    int links_ = 0;
+  };
 
   Node additive() {
     Node left = term();
-    int links = 0;
+    Chain chain(*this);
     while (at(TokenKind::plus) || at(TokenKind::minus)) {
-      chain_link(links);
+      chain.link();
       const Token& op = take();
       left = binary(op.text, std::move(left), term(), op.where);
     }
@@ -383,9 +406,9 @@ class Parser {
 
   Node term() {
     Node left = unary();
-    int links = 0;
+    Chain chain(*this);
     while (at(TokenKind::star) || at(TokenKind::slash) || at(TokenKind::dot_star) || at(TokenKind::dot_slash)) {
-      chain_link(links);
+      chain.link();
       const Token& op = take();
       left = binary(op.text, std::move(left), unary(), op.where);
     }
@@ -493,6 +516,7 @@ class Parser {
   std::vector<Token> tokens_;
   std::size_t pos_ = 0;
   int depth_ = 0;
+  int loops_ = 0;                    // loop bodies open around the current statement
   std::string statement_name_;       // the name the statement being parsed declares (or its der's state)
   std::set<std::string> unparsed_;   // Program::unparsed_names
   SourceFiles& files_;

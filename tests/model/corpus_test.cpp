@@ -89,8 +89,37 @@ TEST(Corpus, LongOperatorChainsAreBounded) {
   for (int i = 0; i < 100000; ++i) text += " + x";
   auto l = load_text(text + "\n");
   ASSERT_FALSE(l.problem);
-  EXPECT_EQ(l.diagnostics.all().front().message,
-            fmt::format("expression longer than {} operations in a row", max_nesting));
+  EXPECT_EQ(l.diagnostics.all().front().message, fmt::format("expression nested deeper than {} levels", max_nesting));
+}
+
+TEST(Corpus, ChainsInsideParenthesesCountAsNesting) {
+  // Each level a chain of 200 links, its first operand the next level: a tree 200 x 100 deep that
+  // overflowed the stack of the passes after the parser.
+  std::string e = "x";
+  for (int level = 0; level < 100; ++level) {
+    std::string chain = "(" + e + ")";
+    for (int i = 0; i < 200; ++i) chain += " + x";
+    e = chain;
+  }
+  auto l = load_text("state x\ncontrol u\nder x = u\nlet y = " + e + "\n");
+  ASSERT_FALSE(l.problem);
+  EXPECT_EQ(l.diagnostics.all().front().message, fmt::format("expression nested deeper than {} levels", max_nesting));
+  // The 80 kB line is quoted as a window around the caret, not whole.
+  EXPECT_LT(l.report.size(), 1000u) << l.report.size();
+  std::size_t quote = l.report.find("\n  ...") + 3, caret = l.report.find('^');
+  std::size_t column = l.diagnostics.all().front().where.column;
+  EXPECT_EQ(l.report.substr(quote, 3), "...");
+  EXPECT_EQ(l.report[quote + (caret - l.report.find('\n', quote) - 3)], e[column - 9]) << l.report;
+}
+
+TEST(Corpus, LoopsNestedDeeplyAreBounded) {
+  std::string text = "state x\ncontrol u\nder x = u\n";
+  for (int i = 0; i < 100000; ++i) text += "for i in 0..0 {\n";
+  for (int i = 0; i < 100000; ++i) text += "}\n";
+  auto l = load_text(text);
+  ASSERT_FALSE(l.problem);
+  EXPECT_EQ(l.diagnostics.all().front().message, fmt::format("loops nested deeper than {} levels", max_nesting));
+  EXPECT_EQ(l.diagnostics.all().front().where.line, 4 + max_nesting);
 }
 
 TEST(Corpus, DeepLetChainsAreBounded) {
