@@ -1,6 +1,10 @@
 // The flight_sim program end to end on a shortened run, and the figures from its output.
 #include <gtest/gtest.h>
 
+#include "flight_sim_program.hpp"
+
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -12,23 +16,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string program = std::string(OCPGEN_BINARY_DIR) + "/examples/flight/flight_sim";
-const std::string scenarios = std::string(OCPGEN_SOURCE_DIR) + "/examples/scenarios";
+using flight_sim_program::run;
+using flight_sim_program::scenarios;
+
+fs::path fresh_folder(const std::string& name) { return flight_sim_program::fresh_folder("cli_" + name); }
 
 std::string read(const fs::path& file) {
   std::ifstream in(file);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-int run(const std::string& arguments) {
-  const int status = std::system((program + " " + arguments + " > /dev/null 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-fs::path fresh_folder(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("flight_sim_cli_test_" + name);
-  fs::remove_all(dir);
-  return dir;
 }
 
 TEST(FlightSimCli, WritesTheTimeSeriesAndTheSummary) {
@@ -39,9 +34,9 @@ TEST(FlightSimCli, WritesTheTimeSeriesAndTheSummary) {
   const std::string csv = read(out / "aileron-failure" / "time_series.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 4 + 1);  // header, samples, end
   EXPECT_EQ(csv.rfind("t,step,sampling_instant,p_x", 0), 0u);
-  const std::string json = read(out / "summary.json");
-  EXPECT_NE(json.find("\"aileron-failure\": {"), std::string::npos);
-  EXPECT_NE(json.find("\"time_flown_s\": 1,"), std::string::npos);
+  const nlohmann::json json = nlohmann::json::parse(read(out / "summary.json"));
+  ASSERT_TRUE(json.contains("aileron-failure"));
+  EXPECT_EQ(json["aileron-failure"]["time_flown_s"].get<double>(), 1.0);
   EXPECT_NE(read(out / "summary.md").find("| `aileron-failure` | hold-trim |"), std::string::npos);
   EXPECT_NE(read(out / "aileron-failure" / "run.json").find("\"surface\": \"aileron\""),
             std::string::npos);
