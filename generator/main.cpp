@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "commands/commands.hpp"
+#include "expr/graph.hpp"
 #include "model/diagnostics.hpp"
 
 namespace {
@@ -65,6 +66,9 @@ int main(int argc, char** argv) {
     if (*generate_command) return run_generate(generate);
     if (*check_command) return run_check(check_model);
     return run_eval(eval);
+  } catch (const ocpgen::expr::LimitExceeded& e) {  // in the derivatives, after the model itself checked
+    fmt::print(stderr, "ocpgen: error: the model is too large: {} (see Limits in docs/language.md)\n", e.what());
+    return exit_model_error;
   } catch (const std::exception& e) {
     fmt::print(stderr, "ocpgen: error: {}\n", e.what());
     return exit_model_error;

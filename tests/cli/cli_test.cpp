@@ -122,6 +122,15 @@ TEST_F(Cli, AnUnreadableModelSaysWhy) {
   EXPECT_EQ(folder.err.find("empty model"), std::string::npos) << folder.err;
 }
 
+TEST_F(Cli, AModelWhoseDerivativesExceedTheLimitsIsAModelError) {
+  // The model checks (5000 states), its 5000 x 5000 Jacobian is past the matrix limit.
+  fs::path model = write("wide.ocp", "state x[5000]\ncontrol u\nder x = x * u\n");
+  Result r = run("check " + model.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("ocpgen: error: the model is too large: a 5000 x 5000 matrix is larger than the limit"),
+            std::string::npos) << r.err;
+}
+
 TEST_F(Cli, ClassAsTheNamespaceIsAUsageError) {
   Result r = run("generate " + good().string() + " -o " + (dir_ / "out").string() + " --name class");
   EXPECT_EQ(r.status, 2);
