@@ -15,6 +15,11 @@ packages=(
   libboost-dev                       # Boost.Odeint: the plant's adaptive integrator
   python3-matplotlib                 # figures of the scenarios
   valgrind                           # callgrind instruction counts in the benchmarks
+  nlohmann-json3-dev                 # the simulator's result files and the tests that read them
+  parallel                           # campaign shards in parallel (scripts/campaign.sh)
+  gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib libnewlib-arm-none-eabi   # the Cortex-M7 image
+  qemu-system-arm                    # runs that image on the mps2-an500 board in the tests
+  clang libclang-rt-14-dev           # libFuzzer and the sanitizers' runtimes (scripts/fuzz.sh)
 )
 
 missing=()
