@@ -3,7 +3,7 @@
 # and gain little under the compiler's portable default (SSE2). A firmware build chooses its own
 # target flags; the tests' firmware build of the generated solver (tests/generated) and every other
 # target keep the portable default, so the warnings are checked there without exception.
-option(OCPGEN_NATIVE_ARCH "Build the flight controller and the benchmarks with -march=native" ON)
+option(OCPGEN_NATIVE_ARCH "Build the flight controller and the benchmarks with -march=native" ${PROJECT_IS_TOP_LEVEL})
 
 # A library passes the flags on to whatever links it: every translation unit that instantiates the
 # solver's inline code must see the same instruction set and Eigen alignment (one definition rule:

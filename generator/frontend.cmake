@@ -16,6 +16,7 @@ set(OCPGEN_CLI_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/commands/check.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/commands/eval.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/commands/generate.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/commands/depfile.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/commands/load_or_report.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/commands/output_folder.cpp)
 add_library(ocpgen_frontend STATIC ${OCPGEN_FRONTEND_SOURCES})

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   generate_command->add_option("model", generate.model, "model file (.ocp)")->required();
   generate_command->add_option("-o,--output", generate.output, "output folder (replaced as a whole on success)")->required();
   generate_command->add_option("--name", generate.name, "C++ namespace of the generated code (default: the file's stem)");
+  generate_command->add_option("--depfile", generate.depfile, "also write FILE: the generated files' dependencies (Makefile syntax)");
 
   std::string check_model;
   CLI::App* check_command = app.add_subcommand("check", "check MODEL and print its sizes, sparsity and operation counts");

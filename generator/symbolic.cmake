@@ -21,6 +21,7 @@ add_library(ocpgen_symbolic STATIC
   ${CMAKE_CURRENT_LIST_DIR}/ad/jacobian.cpp
   ${CMAKE_CURRENT_LIST_DIR}/emit/cpp_function.cpp
   ${CMAKE_CURRENT_LIST_DIR}/emit/template_renderer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/emit/names.cpp
   ${CMAKE_CURRENT_LIST_DIR}/emit/model_emitter.cpp
   ${OCPGEN_EMBEDDED_TEMPLATES})
 target_include_directories(ocpgen_symbolic PUBLIC ${CMAKE_CURRENT_LIST_DIR})

@@ -19,22 +19,13 @@ add_library(ocpgen_allocation_counter STATIC support/allocation_counter.cpp)
 target_include_directories(ocpgen_allocation_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 ocpgen_warnings(ocpgen_allocation_counter)
 
-# The cart-pole of models/cartpole.ocp, generated once at build time for the tests that solve it
-# (tests/ipopt: the exact Hessian; tests/ipopt_aircraft: the SQP agreements): they link
-# ocpgen_test_cartpole for its folder (tests/support/cartpole_cases.hpp sets it up).
+# The cart-pole of models/cartpole.ocp, generated at build time (again when the model changes)
+# for the tests that solve it (tests/ipopt: the exact Hessian; tests/ipopt_aircraft: the SQP
+# agreements; tests/generated: the C interface): they link ocpgen_test_cartpole
+# (tests/support/cartpole_cases.hpp sets it up).
 if(TARGET ocpgen)
-  set(cartpole_dir ${CMAKE_CURRENT_BINARY_DIR}/cartpole)
-  set(cartpole_files ${cartpole_dir}/cartpole_model.hpp ${cartpole_dir}/cartpole_solver.hpp
-                     ${cartpole_dir}/cartpole_reference.cpp)
-  add_custom_command(
-    OUTPUT ${cartpole_files}
-    COMMAND ocpgen generate ${PROJECT_SOURCE_DIR}/models/cartpole.ocp -o ${cartpole_dir}
-    DEPENDS ocpgen ${PROJECT_SOURCE_DIR}/models/cartpole.ocp
-    COMMENT "Generating the cart-pole solver for the tests")
-  add_custom_target(ocpgen_cartpole_generated DEPENDS ${cartpole_files})
-  add_library(ocpgen_test_cartpole INTERFACE)
-  target_include_directories(ocpgen_test_cartpole INTERFACE ${cartpole_dir})
-  add_dependencies(ocpgen_test_cartpole ocpgen_cartpole_generated)
+  ocpgen_add_solver(ocpgen_test_cartpole MODEL ${PROJECT_SOURCE_DIR}/models/cartpole.ocp NAME cartpole
+                    OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/cartpole)
 endif()
 
 foreach(unit expr ad emit qp model cli integrators rti generated ipopt ipopt_aircraft sim)
@@ -42,3 +33,12 @@ foreach(unit expr ad emit qp model cli integrators rti generated ipopt ipopt_air
     add_subdirectory(${unit})
   endif()
 endforeach()
+
+# The CMake package from outside (tests/package/package_test.cmake): installs this build into a
+# fresh prefix and builds a consumer project against it.
+if(TARGET ocpgen)
+  add_test(NAME Package.OutsideProjectBuildsAgainstTheInstalledPrefix
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.cmake)
+  set_tests_properties(Package.OutsideProjectBuildsAgainstTheInstalledPrefix PROPERTIES TIMEOUT 900)
+endif()

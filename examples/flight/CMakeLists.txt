@@ -21,7 +21,7 @@ ocpgen_warnings(flight_sim_lib)
 # The generated-solver controller is the build's one heavy unit (~1 min): compiled once, linked by
 # flight_sim and examples/rti_vs_nmpc.
 add_library(flight_nmpc_controller STATIC nmpc_controller.cpp)
-target_link_libraries(flight_nmpc_controller PUBLIC flight_sim_lib aircraft_solver)
+target_link_libraries(flight_nmpc_controller PUBLIC flight_sim_lib aircraft_solver_native)
 ocpgen_warnings(flight_nmpc_controller)
 ocpgen_native_arch(flight_nmpc_controller)
 

@@ -17,6 +17,7 @@ struct GenerateOptions {
   std::string model;
   std::string output;
   std::string name;  // C++ namespace; the model file's stem if empty
+  std::string depfile;  // if set, a Makefile-syntax list of the files read (for build systems)
 };
 int run_generate(const GenerateOptions& options);
 
@@ -31,7 +32,9 @@ struct EvalOptions {
 };
 int run_eval(const EvalOptions& options);
 
-// Loads a model; on errors prints the diagnostics to stderr and returns nullopt.
-std::optional<ocp::Problem> load_or_report(const std::string& path, const std::string& name = "");
+// Loads a model; on errors prints the diagnostics to stderr and returns nullopt. `read`, if given,
+// receives every file read (the model and its includes).
+std::optional<ocp::Problem> load_or_report(const std::string& path, const std::string& name = "",
+                                           std::vector<std::string>* read = nullptr);
 
 }  // namespace ocpgen::cli

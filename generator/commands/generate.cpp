@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "commands/commands.hpp"
+#include "commands/depfile.hpp"
 #include "commands/output_folder.hpp"
 #include "model/load.hpp"
 #ifdef OCPGEN_HAVE_EMITTERS
@@ -16,12 +17,18 @@ int run_generate(const GenerateOptions& options) {
     fmt::print(stderr, "ocpgen generate: --name '{}' is not a C++ identifier\n", options.name);
     return exit_usage;
   }
-  std::optional<ocp::Problem> problem = load_or_report(options.model, options.name);
+  std::vector<std::string> read;
+  std::optional<ocp::Problem> problem = load_or_report(options.model, options.name, &read);
   if (!problem) return exit_model_error;
 #ifdef OCPGEN_HAVE_EMITTERS
   std::vector<emit::GeneratedFile> files = emit::emit_all(*problem);
   try {
     write_folder(options.output, files);
+    if (!options.depfile.empty()) {
+      std::vector<std::string> outputs;
+      for (const emit::GeneratedFile& f : files) outputs.push_back(options.output + "/" + f.path);
+      write_depfile(options.depfile, outputs, read);
+    }
   } catch (const std::exception& e) {
     fmt::print(stderr, "ocpgen generate: {} (nothing written)\n", e.what());
     return exit_model_error;

@@ -127,4 +127,14 @@ std::string emit_function(const CppFunction& f) {
   return text;
 }
 
+std::string emit_declaration(const CppFunction& f) {
+  std::string params;
+  for (const CppInput& in : f.inputs) params += fmt::format("{}const double* {}", params.empty() ? "" : ", ", in.name);
+  for (const CppOutput& o : f.outputs) params += fmt::format("{}double* {}", params.empty() ? "" : ", ", o.name);
+  std::string text;
+  if (!f.comment.empty()) text += fmt::format("{}// {}\n", f.indent, f.comment);
+  text += fmt::format("{}{}{}void {}({}) noexcept;\n", f.indent, f.qualifiers, f.qualifiers.empty() ? "" : " ", f.name, params);
+  return text;
+}
+
 }  // namespace ocpgen::emit

@@ -41,6 +41,8 @@ struct CppFunction {
 // Unused inputs are [[maybe_unused]]. Throws std::invalid_argument if an output depends on a
 // variable that no input lists.
 std::string emit_function(const CppFunction& function);
+// Its declaration: the comment and `<qualifiers> void name(const double* a, ..., double* out) noexcept;`.
+std::string emit_declaration(const CppFunction& function);
 
 // `static constexpr std::array<int, n> <name>_col_start = {...}; ... <name>_row = {...};`
 std::string emit_sparsity(const std::string& name, const ad::Sparsity& pattern, const std::string& indent = "");

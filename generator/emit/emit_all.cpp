@@ -1,5 +1,6 @@
 #include "emit/emit_all.hpp"
 
+#include "emit/c_api_emitter.hpp"
 #include "emit/model_emitter.hpp"
 #include "emit/reference_emitter.hpp"
 #include "emit/solver_emitter.hpp"
@@ -9,6 +10,7 @@ namespace ocpgen::emit {
 std::vector<GeneratedFile> emit_all(const ocp::Problem& problem) {
   std::vector<GeneratedFile> files = emit_model(problem);
   for (GeneratedFile& f : emit_solver(problem)) files.push_back(std::move(f));
+  for (GeneratedFile& f : emit_c_api(problem)) files.push_back(std::move(f));
   for (GeneratedFile& f : emit_reference(problem)) files.push_back(std::move(f));
   return files;
 }

@@ -6,6 +6,7 @@
 
 #include "ad/derivatives.hpp"
 #include "emit/cpp_function.hpp"
+#include "emit/names.hpp"
 #include "emit/template_renderer.hpp"
 #include "expr/evaluator.hpp"
 
@@ -36,6 +37,19 @@ TemplateData list_of(const std::vector<TemplateData>& items) {
   return l;
 }
 
+struct ModelFunction {
+  std::string declaration, definition;
+};
+
+// Where each function goes: the real-time solver's in <name>_model.cpp, the host's in
+// <name>_model_host.cpp; the second derivatives are declared only outside a firmware build (so
+// ocpgen::HasSecondDerivatives is false there and no curvature code is compiled), the dense ODE
+// Jacobian always (the OcpModel concept asks for it; with the pattern nothing on the firmware
+// path calls it).
+struct ModelFunctions {
+  std::vector<ModelFunction> solver, host_declared_always, host_only;
+};
+
 // Everything one model function is made of, in the Model concept's argument order.
 class FunctionBuilder {
  public:
@@ -45,9 +59,16 @@ class FunctionBuilder {
   CppInput u() const { return {"u", p_.u}; }
   CppInput p() const { return {"p", p_.p}; }
 
-  std::string emit(std::string name, std::string comment, std::vector<CppInput> in, std::vector<CppOutput> out) const {
-    CppFunction f{std::move(name), std::move(in), std::move(out), std::move(comment), "static", "  "};
-    return emit_function(f);
+  // The declaration inside struct Model and the definition at namespace scope (Model::name).
+  ModelFunction emit(std::string name, std::string comment, std::vector<CppInput> in, std::vector<CppOutput> out) const {
+    CppFunction f{name, std::move(in), std::move(out), std::move(comment), "static", "  "};
+    ModelFunction m;
+    m.declaration = emit_declaration(f);
+    f.name = "Model::" + name;
+    f.qualifiers = "";
+    f.indent = "";
+    m.definition = emit_function(f);
+    return m;
   }
 
   // Dense Jacobians of `rows` with respect to x and, if with_u, u.
@@ -82,7 +103,7 @@ class FunctionBuilder {
   }
 
   // One weighted-Hessian function: name(x, [u,] p, c, H).
-  std::string emit_hessian(const std::string& name, const std::string& what, const std::vector<Expr>& rows, bool with_u) const {
+  ModelFunction emit_hessian(const std::string& name, const std::string& what, const std::vector<Expr>& rows, bool with_u) const {
     const CppInput c = weights("c", rows.size());
     std::vector<CppInput> in = {x()};
     if (with_u) in.push_back(u());
@@ -129,107 +150,157 @@ std::string emit_forward_rows(const ad::SparseMatrix& Jx, const std::string& ind
   return out;
 }
 
-}  // namespace
 
-std::vector<GeneratedFile> emit_model(const ocp::Problem& problem) {
-  if (!problem.graph) throw std::invalid_argument("emit_model: problem without a graph");
-  const int nx = static_cast<int>(problem.x.size()), nu = static_cast<int>(problem.u.size());
-  const FunctionBuilder b(problem);
-
-  const ad::SparseMatrix Jx = ad::jacobian(problem.ode, problem.x);
-  const ad::SparseMatrix Ju = ad::jacobian(problem.ode, problem.u);
-  const Matrix fu = Ju.to_dense();
-
-  std::vector<std::string> bodies;
-  bodies.push_back(b.emit("ode", "f(x, u, p) = dx/dt", {b.x(), b.u(), b.p()}, {{"f", problem.ode, "f, nx"}}));
-  bodies.push_back(b.emit("ode_jacobian", "f and its Jacobians", {b.x(), b.u(), b.p()},
-                          {{"f", problem.ode, "f, nx"},
-                           dense_output("Jx", Jx.to_dense(), fmt::format("df/dx, {} x {}, column-major", nx, nx)),
-                           dense_output("Ju", fu, fmt::format("df/du, {} x {}, column-major", nx, nu))}));
-  // ode_forward (in the template) multiplies these nonzeros into the sensitivities.
-  bodies.push_back(b.emit("ode_jacobian_nonzeros", "f and the structural nonzeros of df/dx and df/du, in pattern order",
-                          {b.x(), b.u(), b.p()},
-                          {{"f", problem.ode, "f, nx"},
-                           nonzeros_output("jx", Jx, fmt::format("df/dx, {} nonzeros", Jx.pattern.nnz())),
-                           nonzeros_output("ju", Ju, fmt::format("df/du, {} nonzeros", Ju.pattern.nnz()))}));
-  bodies.push_back(b.emit("stage_residual", "stage least-squares residual and its Jacobians", {b.x(), b.u(), b.p()},
-                          b.with_jacobians("r", problem.stage_cost.residual, true, "r, ny")));
-  bodies.push_back(b.emit("stage_weights", "stage weights w(p)", {b.p()}, {{"w", problem.stage_cost.weight, "w, ny"}}));
-  bodies.push_back(b.emit("terminal_residual", "terminal residual and its Jacobian", {b.x(), b.p()},
-                          b.with_jacobians("r", problem.terminal_cost.residual, false, "rN, nyN")));
-  bodies.push_back(b.emit("terminal_weights", "terminal weights wN(p)", {b.p()}, {{"w", problem.terminal_cost.weight, "wN, nyN"}}));
-  const auto& sc = problem.stage_constraints;
-  const auto& tc = problem.terminal_constraints;
-  bodies.push_back(b.emit("stage_constraint", "stage path constraints and their Jacobians", {b.x(), b.u(), b.p()},
-                          b.with_jacobians("h", sc.h, true, "h, nh")));
-  bodies.push_back(b.emit("stage_constraint_bounds", "bounds lh(p) <= h <= uh(p)", {b.p()}, {{"lh", sc.lower, ""}, {"uh", sc.upper, ""}}));
-  bodies.push_back(b.emit("terminal_constraint", "terminal path constraints and their Jacobian", {b.x(), b.p()},
-                          b.with_jacobians("h", tc.h, false, "hN, nhN")));
-  bodies.push_back(b.emit("terminal_constraint_bounds", "bounds of the terminal constraints", {b.p()}, {{"lh", tc.lower, ""}, {"uh", tc.upper, ""}}));
-  bodies.push_back(b.emit_hessian("ode_hessian", "f", problem.ode, true));
-  bodies.push_back(b.emit_hessian("stage_residual_hessian", "r", problem.stage_cost.residual, true));
-  bodies.push_back(b.emit_hessian("stage_constraint_hessian", "h", sc.h, true));
-  bodies.push_back(b.emit_hessian("terminal_residual_hessian", "rN", problem.terminal_cost.residual, false));
-  bodies.push_back(b.emit_hessian("terminal_constraint_hessian", "hN", tc.h, false));
+struct BoundSets {
   std::vector<Expr> lbx, ubx, lbu, ubu;
   std::vector<int> idxbx, idxbu;
-  for (const ocp::Bound& bd : problem.state_bounds) { idxbx.push_back(bd.index); lbx.push_back(bd.lower); ubx.push_back(bd.upper); }
-  for (const ocp::Bound& bd : problem.control_bounds) { idxbu.push_back(bd.index); lbu.push_back(bd.lower); ubu.push_back(bd.upper); }
-  bodies.push_back(b.emit("state_bounds", "lbx(p) <= x[idxbx] <= ubx(p)", {b.p()}, {{"lbx", lbx, ""}, {"ubx", ubx, ""}}));
-  bodies.push_back(b.emit("control_bounds", "lbu(p) <= u[idxbu] <= ubu(p)", {b.p()}, {{"lbu", lbu, ""}, {"ubu", ubu, ""}}));
-  bodies.push_back(b.emit("stage_slack_weights", "slack penalties zl, zu (L1) and Zl, Zu (L2) of the soft stage rows", {b.p()},
-                          {{"zl", sc.z_lower, ""}, {"zu", sc.z_upper, ""}, {"Zl", sc.Z_lower, ""}, {"Zu", sc.Z_upper, ""}}));
-  bodies.push_back(b.emit("terminal_slack_weights", "slack penalties of the soft terminal rows", {b.p()},
-                          {{"zl", tc.z_lower, ""}, {"zu", tc.z_upper, ""}, {"Zl", tc.Z_lower, ""}, {"Zu", tc.Z_upper, ""}}));
+};
 
-  const std::vector<int> idxsh = soft_rows(sc), idxshN = soft_rows(tc);
-  const auto size = [](const auto& v) { return static_cast<int>(v.size()); };
-  const std::vector<std::pair<std::string, int>> sizes = {
-      {"nx", nx}, {"nu", nu}, {"np", size(problem.p)}, {"N", problem.discretization.N},
-      {"ny", size(problem.stage_cost.residual)}, {"nyN", size(problem.terminal_cost.residual)},
-      {"nh", size(sc.h)}, {"nhN", size(tc.h)}, {"nbx", size(idxbx)}, {"nbu", size(idxbu)},
-      {"nsh", size(idxsh)}, {"nshN", size(idxshN)}};
-  std::vector<TemplateData> size_items, index_items, function_items;
-  for (const auto& [k, v] : sizes) {
+BoundSets bound_sets(const ocp::Problem& problem) {
+  BoundSets s;
+  for (const ocp::Bound& bd : problem.state_bounds) { s.idxbx.push_back(bd.index); s.lbx.push_back(bd.lower); s.ubx.push_back(bd.upper); }
+  for (const ocp::Bound& bd : problem.control_bounds) { s.idxbu.push_back(bd.index); s.lbu.push_back(bd.lower); s.ubu.push_back(bd.upper); }
+  return s;
+}
+
+// The ODE, cost and constraint functions with their derivatives, each in its place.
+ModelFunctions model_functions(const ocp::Problem& problem, const FunctionBuilder& b, const BoundSets& bs,
+                               const ad::SparseMatrix& Jx, const ad::SparseMatrix& Ju) {
+  const int nx = static_cast<int>(problem.x.size()), nu = static_cast<int>(problem.u.size());
+  const auto& sc = problem.stage_constraints;
+  const auto& tc = problem.terminal_constraints;
+  ModelFunctions f;
+  f.solver.push_back(b.emit("ode", "f(x, u, p) = dx/dt", {b.x(), b.u(), b.p()}, {{"f", problem.ode, "f, nx"}}));
+  f.host_declared_always.push_back(
+      b.emit("ode_jacobian", "f and its Jacobians", {b.x(), b.u(), b.p()},
+             {{"f", problem.ode, "f, nx"},
+              dense_output("Jx", Jx.to_dense(), fmt::format("df/dx, {} x {}, column-major", nx, nx)),
+              dense_output("Ju", Ju.to_dense(), fmt::format("df/du, {} x {}, column-major", nx, nu))}));
+  // ode_forward (in the template) multiplies these nonzeros into the sensitivities.
+  f.solver.push_back(b.emit("ode_jacobian_nonzeros", "f and the structural nonzeros of df/dx and df/du, in pattern order",
+                            {b.x(), b.u(), b.p()},
+                            {{"f", problem.ode, "f, nx"},
+                             nonzeros_output("jx", Jx, fmt::format("df/dx, {} nonzeros", Jx.pattern.nnz())),
+                             nonzeros_output("ju", Ju, fmt::format("df/du, {} nonzeros", Ju.pattern.nnz()))}));
+  f.solver.push_back(b.emit("stage_residual", "stage least-squares residual and its Jacobians", {b.x(), b.u(), b.p()},
+                            b.with_jacobians("r", problem.stage_cost.residual, true, "r, ny")));
+  f.solver.push_back(b.emit("stage_weights", "stage weights w(p)", {b.p()}, {{"w", problem.stage_cost.weight, "w, ny"}}));
+  f.solver.push_back(b.emit("terminal_residual", "terminal residual and its Jacobian", {b.x(), b.p()},
+                            b.with_jacobians("r", problem.terminal_cost.residual, false, "rN, nyN")));
+  f.solver.push_back(b.emit("terminal_weights", "terminal weights wN(p)", {b.p()}, {{"w", problem.terminal_cost.weight, "wN, nyN"}}));
+  f.solver.push_back(b.emit("stage_constraint", "stage path constraints and their Jacobians", {b.x(), b.u(), b.p()},
+                            b.with_jacobians("h", sc.h, true, "h, nh")));
+  f.solver.push_back(b.emit("stage_constraint_bounds", "bounds lh(p) <= h <= uh(p)", {b.p()}, {{"lh", sc.lower, ""}, {"uh", sc.upper, ""}}));
+  f.solver.push_back(b.emit("terminal_constraint", "terminal path constraints and their Jacobian", {b.x(), b.p()},
+                            b.with_jacobians("h", tc.h, false, "hN, nhN")));
+  f.solver.push_back(b.emit("terminal_constraint_bounds", "bounds of the terminal constraints", {b.p()}, {{"lh", tc.lower, ""}, {"uh", tc.upper, ""}}));
+  f.host_only.push_back(b.emit_hessian("ode_hessian", "f", problem.ode, true));
+  f.host_only.push_back(b.emit_hessian("stage_residual_hessian", "r", problem.stage_cost.residual, true));
+  f.host_only.push_back(b.emit_hessian("stage_constraint_hessian", "h", sc.h, true));
+  f.host_only.push_back(b.emit_hessian("terminal_residual_hessian", "rN", problem.terminal_cost.residual, false));
+  f.host_only.push_back(b.emit_hessian("terminal_constraint_hessian", "hN", tc.h, false));
+  f.solver.push_back(b.emit("state_bounds", "lbx(p) <= x[idxbx] <= ubx(p)", {b.p()}, {{"lbx", bs.lbx, ""}, {"ubx", bs.ubx, ""}}));
+  f.solver.push_back(b.emit("control_bounds", "lbu(p) <= u[idxbu] <= ubu(p)", {b.p()}, {{"lbu", bs.lbu, ""}, {"ubu", bs.ubu, ""}}));
+  f.solver.push_back(b.emit("stage_slack_weights", "slack penalties zl, zu (L1) and Zl, Zu (L2) of the soft stage rows", {b.p()},
+                            {{"zl", sc.z_lower, ""}, {"zu", sc.z_upper, ""}, {"Zl", sc.Z_lower, ""}, {"Zu", sc.Z_upper, ""}}));
+  f.solver.push_back(b.emit("terminal_slack_weights", "slack penalties of the soft terminal rows", {b.p()},
+                            {{"zl", tc.z_lower, ""}, {"zu", tc.z_upper, ""}, {"Zl", tc.Z_lower, ""}, {"Zu", tc.Z_upper, ""}}));
+  return f;
+}
+
+TemplateData key_values(const std::vector<std::pair<std::string, std::string>>& items) {
+  std::vector<TemplateData> list;
+  for (const auto& [k, v] : items) {
     TemplateData d;
     d.set("key", k);
-    d.set("value", std::to_string(v));
-    size_items.push_back(d);
+    d.set("value", v);
+    list.push_back(d);
   }
-  for (const auto& [k, v] : std::vector<std::pair<std::string, std::vector<int>>>{{"idxbx", idxbx}, {"idxbu", idxbu}, {"idxsh", idxsh}, {"idxshN", idxshN}}) {
+  return list_of(list);
+}
+
+TemplateData index_sets(const std::vector<std::pair<std::string, std::vector<int>>>& sets) {
+  std::vector<TemplateData> list;
+  for (const auto& [k, v] : sets) {
     TemplateData d;
     d.set("key", k);
     d.set("size", std::to_string(v.size()));
     d.set("values", ints(v));
-    index_items.push_back(d);
+    list.push_back(d);
   }
-  for (const std::string& body : bodies) {
+  return list_of(list);
+}
+
+TemplateData texts(const std::vector<ModelFunction>& functions, std::string ModelFunction::*part) {
+  std::vector<TemplateData> list;
+  for (const ModelFunction& f : functions) {
     TemplateData d;
-    d.set("body", body);
-    function_items.push_back(d);
+    d.set("text", f.*part);
+    list.push_back(d);
   }
+  return list_of(list);
+}
+
+// The keys of the header: sizes, discretisation, index sets, defaults, sparsity, declarations.
+TemplateData header_data(const ocp::Problem& problem, const ModelFunctions& f, const BoundSets& bs,
+                         const ad::SparseMatrix& Jx, const ad::SparseMatrix& Ju) {
+  const auto& sc = problem.stage_constraints;
+  const auto& tc = problem.terminal_constraints;
+  const std::vector<int> idxsh = soft_rows(sc), idxshN = soft_rows(tc);
+  const auto size = [](const auto& v) { return std::to_string(v.size()); };
   std::vector<std::string> defaults;
   for (const ocp::Parameter& par : problem.parameters)
     for (double v : par.default_value) defaults.push_back(cpp_number(v));
-  if (static_cast<int>(defaults.size()) != size(problem.p)) throw std::invalid_argument("emit_model: default parameter values do not match np");
-
+  if (defaults.size() != problem.p.size()) throw std::invalid_argument("emit_model: default parameter values do not match np");
   const expr::OperationCount f_ops = expr::count_operations(problem.ode);
   TemplateData data;
   data.set("name", problem.name);
+  data.set("firmware_macro", firmware_macro(problem.name));
   data.set("summary", fmt::format("nx = {}, nu = {}, np = {}; f has {} operations, df/dx {} and df/du {} structural nonzeros.",
-                                  nx, nu, problem.p.size(), f_ops.nodes, Jx.pattern.nnz(), Ju.pattern.nnz()));
-  data.set("sizes", list_of(size_items));
+                                  problem.x.size(), problem.u.size(), problem.p.size(), f_ops.nodes, Jx.pattern.nnz(), Ju.pattern.nnz()));
+  data.set("sizes", key_values({{"nx", size(problem.x)}, {"nu", size(problem.u)}, {"np", size(problem.p)},
+                                {"N", std::to_string(problem.discretization.N)}, {"ny", size(problem.stage_cost.residual)},
+                                {"nyN", size(problem.terminal_cost.residual)}, {"nh", size(sc.h)}, {"nhN", size(tc.h)},
+                                {"nbx", size(bs.idxbx)}, {"nbu", size(bs.idxbu)}, {"nsh", size(idxsh)}, {"nshN", size(idxshN)}}));
   data.set("dt", cpp_number(problem.discretization.dt()));
   data.set("integrator", integrator_name(problem.discretization.integrator));
   data.set("integrator_stages", std::to_string(problem.discretization.stages));
   data.set("integrator_steps", std::to_string(problem.discretization.steps));
   data.set("newton_iterations", std::to_string(problem.discretization.newton_iterations));
-  data.set("index_sets", list_of(index_items));
+  data.set("index_sets", index_sets({{"idxbx", bs.idxbx}, {"idxbu", bs.idxbu}, {"idxsh", idxsh}, {"idxshN", idxshN}}));
   data.set("default_parameters", join(defaults));
   data.set("sparsity", emit_sparsity("ode_jacobian_x", Jx.pattern, "  ") + emit_sparsity("ode_jacobian_u", Ju.pattern, "  "));
-  data.set("forward_rows", emit_forward_rows(Jx, "    "));
-  data.set("functions", list_of(function_items));
-  return {{problem.name + "_model.hpp", render_template("model.hpp", data)}};
+  std::vector<ModelFunction> always = f.solver;
+  always.insert(always.end(), f.host_declared_always.begin(), f.host_declared_always.end());
+  data.set("declarations", texts(always, &ModelFunction::declaration));
+  data.set("host_declarations", texts(f.host_only, &ModelFunction::declaration));
+  return data;
+}
+
+}  // namespace
+
+std::vector<GeneratedFile> emit_model(const ocp::Problem& problem) {
+  if (!problem.graph) throw std::invalid_argument("emit_model: problem without a graph");
+  const FunctionBuilder b(problem);
+  const ad::SparseMatrix Jx = ad::jacobian(problem.ode, problem.x);
+  const ad::SparseMatrix Ju = ad::jacobian(problem.ode, problem.u);
+  const BoundSets bs = bound_sets(problem);
+  const ModelFunctions f = model_functions(problem, b, bs, Jx, Ju);
+
+  const TemplateData header = header_data(problem, f, bs, Jx, Ju);
+  TemplateData solver;
+  solver.set("name", problem.name);
+  solver.set("functions", texts(f.solver, &ModelFunction::definition));
+  solver.set("forward_rows", emit_forward_rows(Jx, "  "));
+  TemplateData host;
+  host.set("name", problem.name);
+  host.set("firmware_macro", firmware_macro(problem.name));
+  std::vector<ModelFunction> host_functions = f.host_declared_always;
+  host_functions.insert(host_functions.end(), f.host_only.begin(), f.host_only.end());
+  host.set("functions", texts(host_functions, &ModelFunction::definition));
+  return {{problem.name + "_model.hpp", render_template("model.hpp", header)},
+          {problem.name + "_model.cpp", render_template("model.cpp", solver)},
+          {problem.name + "_model_host.cpp", render_template("model_host.cpp", host)}};
 }
 
 }  // namespace ocpgen::emit

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "emit/names.hpp"
 #include "emit/template_renderer.hpp"
 
 namespace ocpgen::emit {
@@ -14,10 +15,11 @@ namespace {
 
 // Names of ocpgen::RtiSolver's own members: a parameter accessor with one of these names would
 // hide them. The model file's names are kept as they are, so such a model is refused.
-constexpr std::array<std::string_view, 17> reserved_names = {
+constexpr std::array<std::string_view, 21> reserved_names = {
     "parameters", "set_state_guess", "set_control_guess", "state", "control", "multipliers",
     "constraint_values", "terminal_constraint_values", "qp", "options", "qp_options", "stats",
-    "preparation", "feedback", "shift", "sqp", "kkt_residual"};
+    "preparation", "feedback", "shift", "sqp", "kkt_residual", "initialize", "initialized",
+    "default_control", "Base"};
 
 void refuse_reserved(const ocp::Parameter& p) {
   if (std::find(reserved_names.begin(), reserved_names.end(), p.name) == reserved_names.end()) return;
@@ -25,18 +27,12 @@ void refuse_reserved(const ocp::Parameter& p) {
                                        p.where.file, p.where.line, p.where.column, p.name));
 }
 
-std::string shape_of(const ocp::Symbol& s) {
-  if (s.rows == 1 && s.cols == 1) return "scalar";
-  if (s.cols == 1) return fmt::format("vector of {}", s.rows);
-  return fmt::format("{} x {} matrix, column-major", s.rows, s.cols);
-}
-
 TemplateData symbol_data(const ocp::Symbol& s) {
   TemplateData d;
   d.set("symbol", s.name);
   d.set("offset", std::to_string(s.offset));
   d.set("size", std::to_string(s.size()));
-  d.set("shape", shape_of(s));
+  d.set("shape", symbol_shape(s));
   if (s.comment.empty()) {
     d.set("comment", false);
   } else {
@@ -73,7 +69,10 @@ std::vector<GeneratedFile> emit_solver(const ocp::Problem& problem) {
   data.set("states", list_of(problem.states, symbol_data));
   data.set("controls", list_of(problem.controls, symbol_data));
   data.set("parameters", list_of(problem.parameters, parameter_data));
-  return {{problem.name + "_solver.hpp", render_template("solver.hpp", data)}};
+  return {{problem.name + "_solver.hpp", render_template("solver.hpp", data)},
+          {problem.name + "_solver.cpp", render_template("solver.cpp", data)},
+          {problem.name + "_solver_preparation.cpp", render_template("solver_preparation.cpp", data)},
+          {problem.name + "_solver_sqp.cpp", render_template("solver_sqp.cpp", data)}};
 }
 
 }  // namespace ocpgen::emit

@@ -1,7 +1,8 @@
 #pragma once
-// The generated solver header `<name>_solver.hpp`: `<name>::Solver`, ocpgen::RtiSolver over the
+// The generated solver `<name>_solver.hpp`: `<name>::Solver`, ocpgen::RtiSolver over the
 // generated Model with typed, named access to parameters, states and controls
-// (templates/solver.hpp.mustache).
+// (templates/solver.hpp.mustache), and `<name>_solver.cpp`, the one file that instantiates it
+// (templates/solver.cpp.mustache).
 #include <vector>
 
 #include "emit/generated_file.hpp"

@@ -95,7 +95,12 @@ std::size_t check(const std::vector<Tag>& tags, std::size_t i, std::vector<const
     } else if (d && d->is_object() && t.kind == '#') {
       items.push_back(d);
     }
-    if (items.empty()) {
+    if (items.empty() && d && d->is_list()) {
+      // An empty list has no item to resolve its keys in (a model without parameters): the body
+      // is skipped, and checked wherever the list has items.
+      std::vector<std::string> unresolvable;
+      end = check(tags, i + 1, scopes, unresolvable);
+    } else if (items.empty()) {
       end = check(tags, i + 1, scopes, missing);  // keys must resolve even where nothing renders
     }
     for (const Data* item : items) {

@@ -21,6 +21,12 @@ const std::string& SourceFiles::read(const std::string& path) {
 
 void SourceFiles::add(const std::string& path, std::string text) { texts_[path] = std::move(text); }
 
+std::vector<std::string> SourceFiles::paths() const {
+  std::vector<std::string> p;
+  for (const auto& entry : texts_) p.push_back(entry.first);
+  return p;
+}
+
 std::string SourceFiles::line(const std::string& path, int line) const {
   auto found = texts_.find(path);
   if (found == texts_.end() || line < 1) return "";

@@ -19,6 +19,8 @@ class SourceFiles {
   void add(const std::string& path, std::string text);
   // The 1-based line of a file already read, without its newline ("" if unknown).
   std::string line(const std::string& path, int line) const;
+  // Every file read or added, in path order (a model and what it includes: a build's dependencies).
+  std::vector<std::string> paths() const;
 
  private:
   std::map<std::string, std::string> texts_;

@@ -43,6 +43,18 @@ TEST(Template, MissingKeysAreErrorsWithLines) {
   EXPECT_EQ(missing_keys("{{=<% %>=}}<%#items%><%k%><%/items%>", d2).size(), 1u);
 }
 
+TEST(Template, AnEmptyListRendersNothingAndNeedsNoItemKeys) {
+  TemplateData d;
+  d.set("items", TemplateData{TemplateData::type::list});
+  const std::string text = "{{=<% %>=}}[<%#items%><%k%>,<%/items%>]";
+  EXPECT_TRUE(missing_keys(text, d).empty());
+  EXPECT_EQ(render_text(text, d), "[]");
+  // A key that is false still has its section's keys checked.
+  TemplateData f;
+  f.set("flag", false);
+  EXPECT_EQ(missing_keys("{{=<% %>=}}<%#flag%><%k%><%/flag%>", f).size(), 1u);
+}
+
 TEST(Template, ModelTemplateIsEmbedded) {
   const auto& all = embedded_templates();
   ASSERT_TRUE(all.count("model.hpp"));

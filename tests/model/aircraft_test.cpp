@@ -167,7 +167,8 @@ TEST_F(AircraftModel, ParametersAreThoseOfTheArchitecture) {
   }
   EXPECT_EQ(by_name["R"]->default_value, (std::vector<double>{0.1, 0.1, 0.1, 1}));
   EXPECT_EQ(by_name["du_max"]->default_value, (std::vector<double>{10, 10, 10}));
-  EXPECT_EQ(by_name["u_ref"]->default_value, std::vector<double>(4, 0.0));
+  // u_ref defaults to the trim's controls: surfaces still, the thrust setpoint at the trim thrust
+  EXPECT_EQ(by_name["u_ref"]->default_value, (std::vector<double>{0, 0, 0, by_name["x_ref"]->default_value[21]}));
   EXPECT_EQ(by_name["obstacle_active"]->default_value, std::vector<double>(3, 0.0));
   EXPECT_EQ(by_name["obstacle_radius"]->default_value, std::vector<double>(3, 1.0));
   EXPECT_EQ(by_name["Q_N"]->default_value, by_name["Q"]->default_value);

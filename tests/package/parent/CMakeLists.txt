@@ -1,0 +1,17 @@
+# A parent project that takes ocpgen's source tree with add_subdirectory, for the runtime only:
+# nothing but Eigen is needed, and the parent's build type is left alone.
+cmake_minimum_required(VERSION 3.25)
+project(ocpgen_parent LANGUAGES CXX)
+set(OCPGEN_BUILD_GENERATOR OFF CACHE BOOL "")
+add_subdirectory(${OCPGEN_SOURCE_DIR} ocpgen)
+if(NOT TARGET ocpgen::runtime)
+  message(FATAL_ERROR "ocpgen::runtime is missing")
+endif()
+foreach(part ocpgen ocpgen_reference aircraft_solver flight_sim_lib)
+  if(TARGET ${part})
+    message(FATAL_ERROR "a parent asking for the runtime got ${part} as well")
+  endif()
+endforeach()
+if(CMAKE_BUILD_TYPE)
+  message(FATAL_ERROR "ocpgen set the parent's CMAKE_BUILD_TYPE to '${CMAKE_BUILD_TYPE}'")
+endif()
