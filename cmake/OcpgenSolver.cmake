@@ -12,8 +12,8 @@ include_guard(GLOBAL)
 
 # ocpgen_solver_sources(<name> <dir> <profile> <out_var>): the .cpp files of the profile.
 function(ocpgen_solver_sources name dir profile out_var)
-  set(files ${dir}/${name}_model.cpp ${dir}/${name}_solver.cpp ${dir}/${name}_solver_preparation.cpp
-            ${dir}/${name}_solver_sqp.cpp ${dir}/${name}_c_api.cpp)
+  set(files ${dir}/${name}_model.cpp ${dir}/${name}_solver.cpp ${dir}/${name}_solver_feedback.cpp
+            ${dir}/${name}_solver_preparation.cpp ${dir}/${name}_solver_sqp.cpp ${dir}/${name}_c_api.cpp)
   if(profile STREQUAL "host")
     list(APPEND files ${dir}/${name}_model_host.cpp)
   elseif(NOT profile STREQUAL "firmware")

@@ -71,6 +71,7 @@ std::vector<GeneratedFile> emit_solver(const ocp::Problem& problem) {
   data.set("parameters", list_of(problem.parameters, parameter_data));
   return {{problem.name + "_solver.hpp", render_template("solver.hpp", data)},
           {problem.name + "_solver.cpp", render_template("solver.cpp", data)},
+          {problem.name + "_solver_feedback.cpp", render_template("solver_feedback.cpp", data)},
           {problem.name + "_solver_preparation.cpp", render_template("solver_preparation.cpp", data)},
           {problem.name + "_solver_sqp.cpp", render_template("solver_sqp.cpp", data)}};
 }
