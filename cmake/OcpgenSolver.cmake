@@ -76,14 +76,24 @@ function(ocpgen_add_solver target)
   if(NOT ARG_NAME)
     get_filename_component(ARG_NAME ${model} NAME_WE)
   endif()
-  if(NOT ARG_OUTPUT_DIR)
+  set(ARG_OUTPUT_DIR_GIVEN FALSE)
+  if(ARG_OUTPUT_DIR)
+    set(ARG_OUTPUT_DIR_GIVEN TRUE)
+  else()
     set(ARG_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/${target})
   endif()
   ocpgen_solver_sources(${ARG_NAME} ${ARG_OUTPUT_DIR} host all_sources)
   ocpgen_solver_headers(${ARG_NAME} ${ARG_OUTPUT_DIR} headers)
   set(depfile ${ARG_OUTPUT_DIR}.d)
+  set(clear "")
+  if(NOT ARG_OUTPUT_DIR_GIVEN)
+    # The default folder is the build's own: cleared first, so one left by an ocpgen that wrote no
+    # manifest (which generate needs to replace a folder) does not stop the build.
+    set(clear COMMAND ${CMAKE_COMMAND} -E rm -rf ${ARG_OUTPUT_DIR})
+  endif()
   add_custom_command(
     OUTPUT ${all_sources} ${headers}
+    ${clear}
     COMMAND ${OCPGEN_GENERATOR_TARGET} generate ${model} -o ${ARG_OUTPUT_DIR} --name ${ARG_NAME}
             --depfile ${depfile}
     DEPENDS ${model} ${OCPGEN_GENERATOR_TARGET}

@@ -28,7 +28,7 @@ if(TARGET ocpgen)
                     OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/cartpole)
 endif()
 
-foreach(unit expr ad emit qp model cli integrators rti generated ipopt ipopt_aircraft sim)
+foreach(unit expr ad emit qp model cli integrators rti generated ipopt ipopt_aircraft sim firmware docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${unit}/CMakeLists.txt)
     add_subdirectory(${unit})
   endif()
