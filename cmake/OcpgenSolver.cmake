@@ -49,7 +49,8 @@ endfunction()
 
 # ocpgen_add_solver(<target> MODEL <file> [NAME <n>] [PRECISION double] [PROFILE host|firmware]
 #                   [OUTPUT_DIR <dir>])
-# Generates the solver of MODEL at build time into OUTPUT_DIR (default: <binary dir>/<target>),
+# Generates the solver of MODEL at build time into OUTPUT_DIR (default: <binary dir>/<target>;
+# a folder inside the build tree is cleared first),
 # again whenever the model, a file it includes or the generator changes (a depfile), and builds it
 # as the static library <target> (ocpgen_solver_library). NAME is the C++ namespace and the file
 # prefix (default: the model file's stem). The generator is the target named by
@@ -76,19 +77,19 @@ function(ocpgen_add_solver target)
   if(NOT ARG_NAME)
     get_filename_component(ARG_NAME ${model} NAME_WE)
   endif()
-  set(ARG_OUTPUT_DIR_GIVEN FALSE)
-  if(ARG_OUTPUT_DIR)
-    set(ARG_OUTPUT_DIR_GIVEN TRUE)
-  else()
+  if(NOT ARG_OUTPUT_DIR)
     set(ARG_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/${target})
   endif()
+  get_filename_component(ARG_OUTPUT_DIR ${ARG_OUTPUT_DIR} ABSOLUTE BASE_DIR ${CMAKE_CURRENT_BINARY_DIR})
   ocpgen_solver_sources(${ARG_NAME} ${ARG_OUTPUT_DIR} host all_sources)
   ocpgen_solver_headers(${ARG_NAME} ${ARG_OUTPUT_DIR} headers)
   set(depfile ${ARG_OUTPUT_DIR}.d)
   set(clear "")
-  if(NOT ARG_OUTPUT_DIR_GIVEN)
-    # The default folder is the build's own: cleared first, so one left by an ocpgen that wrote no
-    # manifest (which generate needs to replace a folder) does not stop the build.
+  cmake_path(IS_PREFIX CMAKE_BINARY_DIR ${ARG_OUTPUT_DIR} NORMALIZE in_build_tree)
+  if(in_build_tree)
+    # A folder in the build tree is the build's own: cleared first, so one left by an ocpgen that
+    # wrote no manifest (which generate needs to replace a folder) does not stop the build. A
+    # folder elsewhere is left to generate's own checks.
     set(clear COMMAND ${CMAKE_COMMAND} -E rm -rf ${ARG_OUTPUT_DIR})
   endif()
   add_custom_command(
