@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "commands/commands.hpp"
+#include "expr/graph.hpp"
 #include "model/diagnostics.hpp"
 
 namespace {
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
   generate_command->add_option("model", generate.model, "model file (.ocp)")->required();
   generate_command->add_option("-o,--output", generate.output, "output folder (replaced as a whole on success)")->required();
   generate_command->add_option("--name", generate.name, "C++ namespace of the generated code (default: the file's stem)");
+  generate_command->add_option("--depfile", generate.depfile, "also write FILE: the generated files' dependencies (Makefile syntax)");
 
   std::string check_model;
   CLI::App* check_command = app.add_subcommand("check", "check MODEL and print its sizes, sparsity and operation counts");
@@ -65,6 +67,9 @@ int main(int argc, char** argv) {
     if (*generate_command) return run_generate(generate);
     if (*check_command) return run_check(check_model);
     return run_eval(eval);
+  } catch (const ocpgen::expr::LimitExceeded& e) {  // in the derivatives, after the model itself checked
+    fmt::print(stderr, "ocpgen: error: the model is too large: {} (see Limits in docs/language.md)\n", e.what());
+    return exit_model_error;
   } catch (const std::exception& e) {
     fmt::print(stderr, "ocpgen: error: {}\n", e.what());
     return exit_model_error;

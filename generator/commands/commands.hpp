@@ -17,6 +17,7 @@ struct GenerateOptions {
   std::string model;
   std::string output;
   std::string name;  // C++ namespace; the model file's stem if empty
+  std::string depfile;  // if set, a Makefile-syntax list of the files read (for build systems)
 };
 int run_generate(const GenerateOptions& options);
 

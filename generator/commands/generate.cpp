@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "commands/commands.hpp"
+#include "commands/depfile.hpp"
 #include "commands/output_folder.hpp"
 #include "model/cpp_names.hpp"
 #include "model/load.hpp"
@@ -44,6 +45,11 @@ int run_generate(const GenerateOptions& options) {
   std::vector<emit::GeneratedFile> files = emit::emit_all(*problem);
   try {
     write_folder(options.output, files, keep);
+    if (!options.depfile.empty()) {
+      std::vector<std::string> outputs;
+      for (const emit::GeneratedFile& f : files) outputs.push_back(options.output + "/" + f.path);
+      write_depfile(options.depfile, outputs, sources);
+    }
   } catch (const std::exception& e) {
     return refuse_output(e);
   }
