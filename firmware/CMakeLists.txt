@@ -20,10 +20,10 @@ set(OCPGEN_GENERATED_DIR ${OCPGEN_ROOT}/generated CACHE PATH "Folder holding the
 # Eigen is header-only: only its headers are needed, not a package for the target.
 find_path(EIGEN3_INCLUDE_DIR Eigen/Core PATH_SUFFIXES eigen3 PATHS /usr/include NO_CMAKE_FIND_ROOT_PATH REQUIRED)
 
-# The generated solver's own sources, if it has any besides its headers; its Ipopt reference
-# program is host code.
-file(GLOB aircraft_sources ${OCPGEN_GENERATED_DIR}/aircraft/*.cpp)
-list(FILTER aircraft_sources EXCLUDE REGEX "_reference\\.cpp$")
+# The generated solver's files of the firmware profile (cmake/OcpgenSolver.cmake: everything but
+# the host-only model functions and the Ipopt reference), with OCPGEN_AIRCRAFT_FIRMWARE defined.
+include(${OCPGEN_ROOT}/cmake/OcpgenSolver.cmake)
+ocpgen_solver_sources(aircraft ${OCPGEN_GENERATED_DIR}/aircraft firmware aircraft_sources)
 
 add_executable(aircraft_steps
   aircraft_steps_main.cpp semihosting.cpp startup_mps2_an500.c no_heap.c ${aircraft_sources})
@@ -31,6 +31,7 @@ set_target_properties(aircraft_steps PROPERTIES SUFFIX .elf)
 target_include_directories(aircraft_steps PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR} ${OCPGEN_ROOT}/runtime/include ${OCPGEN_GENERATED_DIR}/aircraft)
 target_include_directories(aircraft_steps SYSTEM PRIVATE ${EIGEN3_INCLUDE_DIR})
+target_compile_definitions(aircraft_steps PRIVATE OCPGEN_AIRCRAFT_FIRMWARE)
 target_compile_options(aircraft_steps PRIVATE -Wall -Wextra -pedantic -Werror
   -fstack-usage -fcallgraph-info=su)
 target_link_options(aircraft_steps PRIVATE

@@ -26,9 +26,10 @@ def defined_symbols(nm, image):
 
 
 def referencing_functions(readelf, objects, symbol):
-    """Functions (demangled section names) of the objects whose relocations name `symbol`."""
+    """Functions (demangled section names) of the objects (in any subfolder) whose relocations
+    name `symbol`."""
     found = set()
-    for obj in sorted(pathlib.Path(objects).glob("*.obj")):
+    for obj in sorted(pathlib.Path(objects).rglob("*.obj")):
         out = subprocess.run([readelf, "-rW", str(obj)], check=True, capture_output=True, text=True)
         section = None
         for line in out.stdout.splitlines():

@@ -32,7 +32,7 @@ def read_graph(folder):
     frames, labels, calls, dynamic = {}, {}, {}, []
     node = re.compile(r'^node: \{ title: "([^"]*)" label: "([^"]*)"')
     edge = re.compile(r'^edge: \{ sourcename: "([^"]*)" targetname: "([^"]*)"')
-    for ci in sorted(pathlib.Path(folder).glob("*.ci")):
+    for ci in sorted(pathlib.Path(folder).rglob("*.ci")):
         for line in ci.read_text().splitlines():
             if m := node.match(line):
                 name, label = strip(m.group(1)), m.group(2)
