@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "campaign_command_line.hpp"
 #include "campaign_run.hpp"
 #include "closed_loop.hpp"
 #include "escape_report.hpp"
@@ -28,21 +29,6 @@ const std::vector<std::string> paper_scenarios{"uturn", "flip", "aileron-failure
                                                "obstacles-late"};
 
 const std::vector<std::string> controllers{"nmpc", "hold-trim"};
-
-// "i/n" with 1 <= i <= n.
-bool parse_shard(const std::string& text, flight::CampaignOptions& campaign) {
-  const std::size_t slash = text.find('/');
-  if (slash == std::string::npos) return false;
-  try {
-    std::size_t used_i = 0, used_n = 0;
-    campaign.shard = std::stoi(text.substr(0, slash), &used_i);
-    campaign.shards = std::stoi(text.substr(slash + 1), &used_n);
-    if (used_i != slash || used_n != text.size() - slash - 1) return false;
-  } catch (const std::exception&) {
-    return false;
-  }
-  return campaign.shard >= 1 && campaign.shard <= campaign.shards;
-}
 
 // The campaign mode: every scenario's shard of runs, one JSON file each under <out>/runs.
 int fly_campaigns(const std::vector<std::string>& names, const flight::ScenarioCommandLine& command_line,
@@ -77,38 +63,25 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000));
   app.add_option("--rel-tol", rel_tol, "plant integrator tolerance (relative and absolute)")
       ->check(CLI::Range(1e-14, 1e-8));
-  flight::CampaignOptions campaign;
-  std::string shard = "1/1";
-  auto* runs_option = app.add_option("--runs", campaign.runs,
-                                     "a Monte Carlo campaign of this many runs per scenario (docs/campaigns.md)")
-                          ->check(CLI::Range(1, 1000000));
-  app.add_option("--seed", campaign.seed, "the campaign's first seed: run j uses seed + j")->needs(runs_option);
-  app.add_option("--shard", shard, "i/n: fly the runs j with j mod n = i - 1")->needs(runs_option);
-  std::vector<std::string> disturbances{"wind", "gust", "model", "noise"};
-  app.add_option("--disturbances", disturbances,
-                 "the drawn disturbances a campaign applies (default: all of wind gust model noise)")
-      ->check(CLI::IsMember({"wind", "gust", "model", "noise"}))
-      ->needs(runs_option);
+  flight::CampaignCommandLine campaign_line;
+  flight::add_campaign_options(app, campaign_line);
   if (const auto exit_code = flight::parse_or_exit_code(app, argc, argv)) return *exit_code;
-  const auto applies = [&](const char* d) {
-    return std::find(disturbances.begin(), disturbances.end(), d) != disturbances.end();
-  };
-  campaign.apply = {applies("wind"), applies("gust"), applies("model"), applies("noise")};
-  if (!parse_shard(shard, campaign)) {
-    fmt::print(stderr, "flight_sim: error: --shard wants i/n with 1 <= i <= n, got '{}'\n", shard);
+  if (!flight::finish_campaign_options(campaign_line)) {
+    fmt::print(stderr, "flight_sim: error: --shard wants i/n with 1 <= i <= n, got '{}'\n",
+               campaign_line.shard);
     return 2;
   }
 
   const std::vector<std::string> names =
       scenario == "all" ? paper_scenarios : std::vector<std::string>{scenario};
   try {
-    if (!runs_option->empty()) {
+    if (!campaign_line.runs->empty()) {
       if (controller_name != "nmpc") throw flight::ScenarioError("flight_sim: error: campaigns fly the nmpc controller");
       flight::SimulationOptions options;
       options.plant.rel_tol = options.plant.abs_tol = rel_tol;
       options.substeps = substeps;
       options.duration = command_line.duration;
-      return fly_campaigns(names, command_line, campaign, options);
+      return fly_campaigns(names, command_line, campaign_line.campaign, options);
     }
     std::vector<flight::ScenarioSummary> summaries;
     for (std::size_t n = 0; n < names.size(); ++n) {

@@ -17,6 +17,6 @@ if(TARGET flight_sim_lib)
   add_test(NAME flight_campaign_smoke
            COMMAND ${PROJECT_SOURCE_DIR}/scripts/campaign.sh --runs 8 --seed 1 --shards 2
                    --out ${PROJECT_BINARY_DIR}/campaign-smoke --require-complete)
-  set_tests_properties(flight_campaign_smoke PROPERTIES TIMEOUT 1200
+  set_tests_properties(flight_campaign_smoke PROPERTIES TIMEOUT 1200 LABELS campaign
                        ENVIRONMENT FLIGHT_SIM=${PROJECT_BINARY_DIR}/examples/flight/flight_sim)
 endif()
