@@ -12,11 +12,17 @@ if(TARGET flight_sim_lib)
   ocpgen_add_test(flight_campaign_cli_test SOURCES flight_campaign_cli_test.cpp
                   LIBS nlohmann_json::nlohmann_json)
   add_dependencies(flight_campaign_cli_test flight_sim)
-  # The CI's small campaign: 8 runs of each scenario under wind, model error and noise; fails on a
-  # run that does not complete its scenario's checks (docs/campaigns.md).
-  add_test(NAME flight_campaign_smoke
-           COMMAND ${PROJECT_SOURCE_DIR}/scripts/campaign.sh --runs 8 --seed 1 --shards 2
-                   --out ${PROJECT_BINARY_DIR}/campaign-smoke --require-complete)
-  set_tests_properties(flight_campaign_smoke PROPERTIES TIMEOUT 1200 LABELS campaign
-                       ENVIRONMENT FLIGHT_SIM=${PROJECT_BINARY_DIR}/examples/flight/flight_sim)
+  # Small campaigns under wind, model error and noise (docs/campaigns.md), failing on a run that does
+  # not complete its scenario's checks. The U-turn completes every draw and runs with the suite;
+  # the other scenarios do not yet (docs/campaigns.md, "Results"), so all five run under the label
+  # `campaign`, outside the suite: `ctest --test-dir build -L campaign`.
+  foreach(campaign IN ITEMS uturn all)
+    add_test(NAME flight_campaign_smoke_${campaign}
+             COMMAND ${PROJECT_SOURCE_DIR}/scripts/campaign.sh --runs 8 --seed 1 --shards 2
+                     --scenario ${campaign} --out ${PROJECT_BINARY_DIR}/campaign-smoke-${campaign}
+                     --require-complete)
+    set_tests_properties(flight_campaign_smoke_${campaign} PROPERTIES TIMEOUT 1200
+                         ENVIRONMENT FLIGHT_SIM=${PROJECT_BINARY_DIR}/examples/flight/flight_sim)
+  endforeach()
+  set_tests_properties(flight_campaign_smoke_all PROPERTIES LABELS campaign)
 endif()
