@@ -18,3 +18,9 @@ if(TARGET aircraft_solver AND TARGET flight_sim_lib)
   ocpgen_add_test(generated_aircraft_scenarios_test SOURCES aircraft_scenarios_test.cpp
                   LIBS aircraft_solver flight_sim_lib)
 endif()
+
+# The run-time fault matrix: every fault's status, an applicable control and the recovery.
+if(TARGET aircraft_solver AND TARGET flight_sim_lib)
+  ocpgen_add_test(generated_fault_matrix_test SOURCES fault_matrix_test.cpp fault_cases.cpp
+                  LIBS aircraft_solver flight_sim_lib)
+endif()

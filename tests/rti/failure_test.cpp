@@ -81,6 +81,38 @@ TEST(RtiFailure, NonFiniteDynamicsAreANumericalFailureWithTheSafeControl) {
   EXPECT_EQ(solver->feedback(x, u), Status::success);
 }
 
+// A plan whose linearisation keeps failing at finite data (here a control guess far outside its
+// bounds at node 2, whose integration overflows) is kept once, with the safe control, and
+// rebuilt from the measured state at the second feedback in a row (reseat_after_failures).
+TEST(RtiFailure, APlanThatKeepsFailingIsRebuiltFromTheMeasuredState) {
+  std::array<double, 2> x{0.4, 0.0};
+  auto solver = running_solver(x);
+  const double safe = solver->control(0)[0];
+  solver->set_control_guess(2, {1.7e308});
+  std::array<double, 1> u{};
+  ASSERT_EQ(solver->preparation(), Status::numerical_failure);
+  EXPECT_EQ(solver->feedback(x, u), Status::numerical_failure);
+  EXPECT_EQ(u[0], safe);
+  EXPECT_EQ(solver->stats().iterate_resets, 0);
+  EXPECT_EQ(solver->feedback(x, u), Status::success);
+  EXPECT_EQ(solver->stats().iterate_resets, 1);
+  EXPECT_TRUE(std::isfinite(u[0]));
+  EXPECT_LE(std::abs(solver->control(2)[0]), 8.0 + 1e-6) << "the rebuilt plan's controls are within bounds";
+  solver->shift();
+  EXPECT_EQ(solver->preparation(), Status::success);
+  EXPECT_EQ(solver->feedback(x, u), Status::success);
+}
+
+TEST(RtiFailure, APlanIsNeverRebuiltWhenAskedNotTo) {
+  std::array<double, 2> x{0.4, 0.0};
+  auto solver = running_solver(x);
+  solver->options().reseat_after_failures = 0;
+  solver->set_control_guess(2, {1.7e308});
+  std::array<double, 1> u{};
+  for (int call = 0; call < 3; ++call) EXPECT_EQ(solver->feedback(x, u), Status::numerical_failure);
+  EXPECT_EQ(solver->stats().iterate_resets, 0);
+}
+
 TEST(RtiFailure, InfeasibleQpGivesTheSafeControlAndTheIterateIsKept) {
   std::array<double, 2> x{0.4, 0.0};
   auto solver = running_solver(x);

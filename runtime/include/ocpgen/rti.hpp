@@ -89,6 +89,10 @@ class RtiSolver {
   Status solve_qp(const State& x0) noexcept;
   bool qp_usable(Status s) const noexcept;
   bool step_finite() const noexcept;
+  bool model_defined_at(const State& x0) const noexcept;
+  void clamp_controls_to_bounds() noexcept;
+  Status prepare_for_feedback(const State& x0) noexcept;
+  void reseat_iterate(const State& x0) noexcept;
   // x = iterate + alpha * QP step (x may be the iterate itself: entry by entry)
   void point_along_step(double alpha, std::array<State, N + 1>& x, std::array<Control, N>& u) const noexcept;
   double elapsed_since(double start) const noexcept;
@@ -119,6 +123,7 @@ class RtiSolver {
   // After a failure the collocation warm starts may hold finite garbage (the solution of a bad
   // parameter set): the next preparation() starts every integrator cold.
   bool cold_start_ = false;
+  int failed_preparations_ = 0;  // feedback() calls in a row whose linearisation failed
 
   Integrator<M> integrator_;
   std::array<typename Integrator<M>::WarmStart, N> warm_;

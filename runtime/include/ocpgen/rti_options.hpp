@@ -51,6 +51,13 @@ struct RtiOptions {
   // When the full step fails the Armijo test, try it once with a second-order correction
   // (rti_sqp.hpp; Nocedal & Wright 2006, sec. 15.6) before backtracking.
   bool second_order_correction = true;
+  // feedback() calls in a row whose linearisation fails with finite data (numerical_failure)
+  // after which the iterate is rebuilt from the measured state: x0 at every node, the plan's
+  // controls clipped into their bounds, multipliers zeroed; then prepared again
+  // (RtiStats::iterate_resets). A plan that left the model's domain
+  // (the prediction from a 300 m/s state, say) otherwise fails every later preparation. The
+  // first failure keeps the plan and returns its safe control. 0: never.
+  int reseat_after_failures = 2;
   // Optional clock: times every phase, and sqp() stops with Status::deadline once it has run
   // for sqp_time_budget seconds (the best iterate so far is kept).
   ClockFunction clock = nullptr;
@@ -72,6 +79,7 @@ struct RtiStats {
   // with it and were solved again with its indefinite node blocks projected, and QPs solved again
   // with the Gauss-Newton Hessian (after the projected one failed, or none was indefinite).
   long curvature_projections = 0, curvature_fallbacks = 0;
+  long iterate_resets = 0;  // RtiOptions::reseat_after_failures
   // seconds of the last call of each phase, when options.clock is set
   double preparation_time = 0.0, feedback_time = 0.0, sqp_time = 0.0;
 };

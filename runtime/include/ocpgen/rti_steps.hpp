@@ -1,5 +1,6 @@
 #pragma once
 // RtiSolver: construction, guesses and the three RTI phases preparation / feedback / shift.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <limits>
@@ -130,6 +131,7 @@ Status RtiSolver<M>::prepare(bool curvature) noexcept {
     s = linearise(curvature);
   }
   prepared_ = s == Status::success;
+  if (prepared_) failed_preparations_ = 0;
   preparation_status_ = s;
   stats_.preparation_time = elapsed_since(start);
   return finish(s);
@@ -141,11 +143,15 @@ Status RtiSolver<M>::feedback(const State& x0, Control& u0) noexcept {
   ++stats_.feedbacks;
   u0 = u_[0];  // the safe control, unless a usable QP step arrives
   Status s = all_finite(x0.data(), nx) ? Status::success : Status::nonfinite_input;
-  if (s == Status::success && !prepared_) s = preparation();
-  if (s == Status::success) s = solve_qp(x0);
-  while (!qp_usable(s) && weaken_hessian()) s = solve_qp(x0);
+  if (s == Status::success && !prepared_) s = prepare_for_feedback(x0);
+  if (s == Status::success && !model_defined_at(x0)) s = Status::numerical_failure;
+  if (s == Status::success) {
+    s = solve_qp(x0);
+    while (!qp_usable(s) && weaken_hessian()) s = solve_qp(x0);
+  }
   if (qp_usable(s)) {
     point_along_step(1.0, x_, u_);
+    if (s != Status::success) clamp_controls_to_bounds();
     x_[0] = x0;
     duals_ = qp_solution_;
     prepared_ = false;  // the QP belongs to the previous iterate now
@@ -212,6 +218,59 @@ bool RtiSolver<M>::step_finite() const noexcept {
     if (!all_finite(qp_solution_.u[k].data(), nu)) return false;
   }
   return true;
+}
+
+// The measured state is in the model's domain: its right-hand side at (x0, the plan's first
+// control) is finite. A state where the model divides by zero (zero airspeed, a degenerate
+// attitude) would otherwise pass: the RTI's QP is linearised at the predicted state, not at x0.
+template <OcpModel M>
+bool RtiSolver<M>::model_defined_at(const State& x0) const noexcept {
+  State f;
+  M::ode(x0.data(), u_[0].data(), p_[0].data(), f.data());
+  return all_finite(f.data(), nx);
+}
+
+// feedback()'s preparation, with the iterate rebuilt after RtiOptions::reseat_after_failures
+// linearisations in a row failed at finite data.
+template <OcpModel M>
+Status RtiSolver<M>::prepare_for_feedback(const State& x0) noexcept {
+  const Status s = preparation();
+  if (s != Status::numerical_failure) return s;
+  ++failed_preparations_;
+  const int limit = options_.reseat_after_failures;
+  if (limit <= 0 || failed_preparations_ < limit || !model_defined_at(x0)) return s;
+  reseat_iterate(x0);
+  return preparation();
+}
+
+// The iterate from the measured state: x0 at every node (each interval then starts where the
+// model is defined; integrating the old plan's controls from x0 instead can leave the domain
+// again, measured on the aircraft flying backwards), the plan's controls clipped into their
+// bounds, the multipliers zeroed, the integrators started cold.
+template <OcpModel M>
+void RtiSolver<M>::reseat_iterate(const State& x0) noexcept {
+  ++stats_.iterate_resets;
+  failed_preparations_ = 0;
+  for (auto& w : warm_) w.reset();
+  clamp_controls_to_bounds();
+  for (auto& x : x_) x = x0;
+  rti_detail::zero_solution(duals_);
+  prepared_ = false;
+}
+
+// An interior-point iterate stopped by its cap may lie outside its bounds: the controls of a
+// capped step are clipped into the control bounds, so the applied control is one the actuators
+// accept (a converged QP meets them to its tolerance, and is left as it is).
+template <OcpModel M>
+void RtiSolver<M>::clamp_controls_to_bounds() noexcept {
+  qp::Vec<M::nbu> lb, ub;
+  for (int k = 0; k < N; ++k) {
+    M::control_bounds(p_[k].data(), lb.data(), ub.data());
+    for (int i = 0; i < M::nbu; ++i) {
+      double& v = u_[k][M::idxbu[i]];
+      v = std::min(std::max(v, lb(i)), ub(i));
+    }
+  }
 }
 
 template <OcpModel M>
