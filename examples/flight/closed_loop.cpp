@@ -20,7 +20,7 @@ bool finite(const State& x) {
 RunRecord simulate(const Scenario& scenario, Controller& controller,
                    const SimulationOptions& options) {
   PlantOptions plant_options = options.plant;
-  plant_options.wind = scenario.wind;
+  plant_options.wind.steady = scenario.wind;
   const AircraftPlant plant(plant_options);
   const RateBound bound = [&](double t) { return rate_bound(scenario.failure, t); };
   RuntimeData data(scenario);
@@ -37,16 +37,17 @@ RunRecord simulate(const Scenario& scenario, Controller& controller,
   const auto sample = [&](double t, const State& x, const Control& u) {
     run.samples.push_back({t, static_cast<int>(run.steps.size()) - 1, x, data.reference(t, t),
                            data.position_weight(t, t), data.level_flight(t), bound(t),
-                           applied_rates(x, u, bound(t)), envelope(x, scenario.wind)});
+                           applied_rates(x, u, bound(t)), envelope(x, plant_options.wind.at(t), plant_options.model)});
   };
 
   State x = run.trim.state;
   for (int k = 0; k < steps; ++k) {
     const double t = k * sampling;
-    data.observe(t, x);
+    const State measured = options.measure ? options.measure(x) : x;
+    data.observe(t, measured);
     const Horizon horizon = data.horizon(t);
-    const ControlResult result = controller.control(t, x, horizon);
-    run.steps.push_back({t, x, result});
+    const ControlResult result = controller.control(t, measured, horizon);
+    run.steps.push_back({t, measured, result});
     for (int j = 0; j < options.substeps; ++j) {
       const double tj = t + j * h;
       sample(tj, x, result.u);
