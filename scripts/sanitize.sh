@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# The parts of the test suite that matter under AddressSanitizer and UndefinedBehaviorSanitizer,
+# in their own build folder (build-asan): the generator (expressions, AD, emitter, model files,
+# CLI), the QP solver, the integrators, the RTI driver and the generated aircraft solver with its
+# fault matrix. Left out: the closed-loop flights and the Ipopt comparisons (minutes each
+# uninstrumented; they exercise the same runtime code as the tests kept). Any sanitizer report
+# aborts its test (-fno-sanitize-recover=all), so the run passes only clean.
+#   usage: scripts/sanitize.sh [build folder, default build-asan]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build-asan}
+jobs=$(nproc)
+
+targets=(
+  expr_graph_test ad_derivative_test emit_text_test
+  model_parser_test model_errors_test model_lowering_test model_aircraft_test cli_test
+  qp_aircraft_test qp_failure_modes_test qp_aircraft_rti_test qp_no_allocation_test qp_infeasibility_test
+  integrator_sensitivity_test integrator_order_test integrator_stiffness_test integrator_history_test
+  rti_lq_test rti_sqp_test rti_curvature_test rti_exact_hessian_test rti_failure_test
+  rti_closed_loop_test rti_allocation_test
+  generated_in_sync_test generated_aircraft_solver_test generated_fault_matrix_test
+)
+
+# -Wno-restrict: GCC 12 reports a false -Wrestrict in std::string's inlined copy once ASan's
+# checks are inlined (the parser's string assignments); the warnings build checks the rest.
+flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1 -Wno-restrict"
+launcher=()
+command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+# -O1, the level the sanitizers' documentation suggests (-O3 under ASan builds far slower).
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" "${launcher[@]}" \
+  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DOCPGEN_BUILD_BENCH=OFF > /dev/null
+cmake --build "$build" -j"$jobs" --target "${targets[@]}"
+
+# detect_leaks: the generator's tests allocate freely but must free what they allocate.
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# The executables not built above stand in ctest as *_NOT_BUILT placeholders.
+ctest --test-dir "$build" --output-on-failure -j"$jobs" -E '_NOT_BUILT$' --timeout 900
