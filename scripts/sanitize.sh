@@ -21,9 +21,12 @@ targets=(
   generated_in_sync_test generated_aircraft_solver_test generated_fault_matrix_test
 )
 
-# -Wno-restrict: GCC 12 reports a false -Wrestrict in std::string's inlined copy once ASan's
-# checks are inlined (the parser's string assignments); the warnings build checks the rest.
-flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1 -Wno-restrict"
+# GCC 12 reports false warnings inside libstdc++ once the sanitizers' checks are inlined:
+# -Wrestrict in std::string's copy (generator/model/parser.cpp) and -Wmaybe-uninitialized in
+# std::regex's std::function (generator/model/cpp_names.cpp), each an error under the project's
+# -Werror; the normal build keeps checking both.
+flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1"
+flags+=" -Wno-restrict -Wno-maybe-uninitialized"
 launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 # -O1, the level the sanitizers' documentation suggests (-O3 under ASan builds far slower).
