@@ -47,3 +47,9 @@ if(TARGET aircraft_solver_firmware AND TARGET ocpgen_test_cartpole)
   target_link_libraries(generated_c_api_test PRIVATE aircraft_solver_firmware ocpgen_test_cartpole m)
   add_test(NAME GeneratedCApi.TwoSolversFlyFromC COMMAND generated_c_api_test)
 endif()
+
+# The run-time fault matrix: every fault's status, an applicable control and the recovery.
+if(TARGET aircraft_solver AND TARGET flight_sim_lib)
+  ocpgen_add_test(generated_fault_matrix_test SOURCES fault_matrix_test.cpp fault_cases.cpp
+                  LIBS aircraft_solver flight_sim_lib)
+endif()
