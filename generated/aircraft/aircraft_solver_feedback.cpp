@@ -9,6 +9,10 @@ template ocpgen::Status ocpgen::RtiSolver<aircraft::Model>::feedback(const ocpge
 template ocpgen::Status ocpgen::RtiSolver<aircraft::Model>::solve_qp(const ocpgen::RtiSolver<aircraft::Model>::State&) noexcept;
 template bool ocpgen::RtiSolver<aircraft::Model>::qp_usable(ocpgen::Status) const noexcept;
 template bool ocpgen::RtiSolver<aircraft::Model>::step_finite() const noexcept;
+template bool ocpgen::RtiSolver<aircraft::Model>::model_defined_at(const ocpgen::RtiSolver<aircraft::Model>::State&) const noexcept;
+template void ocpgen::RtiSolver<aircraft::Model>::clamp_controls_to_bounds() noexcept;
+template ocpgen::Status ocpgen::RtiSolver<aircraft::Model>::prepare_for_feedback(const ocpgen::RtiSolver<aircraft::Model>::State&) noexcept;
+template void ocpgen::RtiSolver<aircraft::Model>::reseat_iterate(const ocpgen::RtiSolver<aircraft::Model>::State&) noexcept;
 template void ocpgen::RtiSolver<aircraft::Model>::point_along_step(
     double, std::array<ocpgen::RtiSolver<aircraft::Model>::State, 20 + 1>&,
     std::array<ocpgen::RtiSolver<aircraft::Model>::Control, 20>&) const noexcept;
