@@ -38,5 +38,15 @@ cmake --build "$build" -j"$jobs" --target "${targets[@]}"
 # detect_leaks: the generator's tests allocate freely but must free what they allocate.
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# The executables not built above stand in ctest as *_NOT_BUILT placeholders.
-ctest --test-dir "$build" --output-on-failure -j"$jobs" -E '_NOT_BUILT$' --timeout 900
+# Each test program runs whole, from its own folder as ctest would run it (ctest's list also holds the
+# tests of the programs not built here), two at a time; any failure fails the script.
+run_one() {
+  local exe
+  exe=$(find "$1" -type f -name "$2" -perm -u+x | head -n 1)
+  [ -n "$exe" ] || { echo "sanitize: $2 was not built" >&2; return 1; }
+  (cd "$(dirname "$exe")" && "./$2" --gtest_brief=1 > "$2.sanitize.log" 2>&1) ||
+    { echo "sanitize: $2 FAILED"; tail -n 60 "$(dirname "$exe")/$2.sanitize.log"; return 1; }
+  echo "sanitize: $2 clean"
+}
+export -f run_one
+printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one "$0" {}' "$build"

@@ -12,15 +12,18 @@ ocpgen_warnings(generate_test_sources)
 
 set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${generated_dir})
+# The emitted model is a header and its two source files (the firmware functions, the host-only ones).
+set(emitted_model_sources ${generated_dir}/aircraft_test_model.cpp ${generated_dir}/aircraft_test_model_host.cpp)
 add_custom_command(
   OUTPUT ${generated_dir}/emitted_test_functions.hpp ${generated_dir}/aircraft_test_model.hpp
+         ${emitted_model_sources}
   COMMAND generate_test_sources ${generated_dir}
   DEPENDS generate_test_sources
   COMMENT "Emitting the C++ the emit tests compile")
 add_custom_target(emit_test_generated DEPENDS ${generated_dir}/emitted_test_functions.hpp ${generated_dir}/aircraft_test_model.hpp)
 
 ocpgen_add_test(emit_compiled_test SOURCES compiled_test.cpp model_test.cpp aircraft_trim_test.cpp
-  LIBS emit_test_support ocpgen::runtime)
+  ${emitted_model_sources} LIBS emit_test_support ocpgen::runtime)
 target_include_directories(emit_compiled_test PRIVATE ${generated_dir})
 add_dependencies(emit_compiled_test emit_test_generated)
 

@@ -2,6 +2,7 @@
 // problem's expressions say.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 #include <ocpgen/model.hpp>
 #include <vector>
