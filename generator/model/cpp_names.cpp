@@ -48,7 +48,8 @@ const std::vector<std::string_view> api_names = {
     "N", "nx", "nu", "np", "nh", "nhN", "dims", "State", "Control", "Parameters", "Qp", "QpSolution",
     "RtiSolver", "parameters", "set_state_guess", "set_control_guess", "state", "control", "multipliers",
     "constraint_values", "terminal_constraint_values", "qp", "options", "qp_options", "stats", "preparation",
-    "feedback", "shift", "sqp", "kkt_residual", "initialize",
+    "feedback", "shift", "sqp", "kkt_residual", "initialize", "initialized", "initialized_", "default_control",
+    "start_at", "Base",
     "Model", "Solver", "StateIndex", "ControlIndex", "ocpgen", "std", "Eigen"};
 
 template <std::size_t n>

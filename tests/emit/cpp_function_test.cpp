@@ -66,11 +66,17 @@ TEST(EmitFunction, IsDeterministic) {
 
 TEST(EmitModel, IsDeterministicAndNamesTheModel) {
   const std::vector<GeneratedFile> a = emit_model(test::aircraft_problem()), b = emit_model(test::aircraft_problem());
-  ASSERT_EQ(a.size(), 1u);
+  // The declarations, the firmware functions and the host-only functions.
+  ASSERT_EQ(a.size(), 3u);
+  ASSERT_EQ(b.size(), 3u);
   EXPECT_EQ(a[0].path, "aircraft_test_model.hpp");
-  EXPECT_EQ(a[0].content, b[0].content);
-  EXPECT_NE(a[0].content.find("namespace aircraft_test {"), std::string::npos);
-  EXPECT_EQ(a[0].content.find("&amp;"), std::string::npos);
+  EXPECT_EQ(a[1].path, "aircraft_test_model.cpp");
+  EXPECT_EQ(a[2].path, "aircraft_test_model_host.cpp");
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].content, b[i].content) << a[i].path;
+    EXPECT_NE(a[i].content.find("namespace aircraft_test {"), std::string::npos) << a[i].path;
+    EXPECT_EQ(a[i].content.find("&amp;"), std::string::npos) << a[i].path;
+  }
 }
 
 TEST(EmitFunction, RejectsAVariableNoInputProvides) {

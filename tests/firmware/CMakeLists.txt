@@ -24,14 +24,14 @@ include(ExternalProject)
 set(image_dir ${CMAKE_CURRENT_BINARY_DIR}/image)
 get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 list(GET eigen_include 0 eigen_include)
+# No compiler launcher here: the stack check reads the compiler's -fcallgraph-info files, which
+# ccache does not restore on a cache hit.
 ExternalProject_Add(ocpgen_firmware_image
   SOURCE_DIR ${PROJECT_SOURCE_DIR}/firmware
   BINARY_DIR ${image_dir}
   CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/firmware/arm-none-eabi.cmake
              -DCMAKE_BUILD_TYPE=Release -DEIGEN3_INCLUDE_DIR=${eigen_include}
              -DOCPGEN_GENERATED_DIR=${OCPGEN_GENERATED_DIR}
-             -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
-             -DCMAKE_C_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
   BUILD_ALWAYS ON
   INSTALL_COMMAND "")
 set(image ${image_dir}/aircraft_steps.elf)
