@@ -13,7 +13,7 @@ jobs=$(nproc)
 
 targets=(
   expr_graph_test ad_derivative_test emit_text_test
-  model_parser_test model_errors_test model_lowering_test model_aircraft_test cli_test
+  model_parser_test model_errors_test model_lowering_test model_aircraft_test model_cpp_names_test cli_test
   qp_aircraft_test qp_failure_modes_test qp_aircraft_rti_test qp_no_allocation_test qp_infeasibility_test
   integrator_sensitivity_test integrator_order_test integrator_stiffness_test integrator_history_test
   rti_lq_test rti_sqp_test rti_curvature_test rti_exact_hessian_test rti_failure_test
