@@ -4,7 +4,7 @@
 A user copies a command from the docs into a shell at the repository's root, so each one must
 name programs by their path in the build tree (not by a bare name that is on nobody's PATH), must
 point at files that exist, and must not lean on folders outside the repository (/tmp drivers,
-another engineer's build folder, ../shared).
+another engineer's build folder, a folder beside the checkout).
 
 Usage: check_doc_commands.py SOURCE_DIR BUILD_DIR   (BUILD_DIR is the tree the docs call build/)
 """
