@@ -189,10 +189,10 @@ class RtiController final : public Controller {
   }
 
   void run_sqp(const State& x, int iterations) {
-    const int saved = solver_.options().sqp_max_iterations;
-    solver_.options().sqp_max_iterations = iterations;
+    const int saved = solver_.sqp_options().max_iterations;
+    solver_.sqp_options().max_iterations = iterations;
     solver_.sqp(x);
-    solver_.options().sqp_max_iterations = saved;
+    solver_.sqp_options().max_iterations = saved;
   }
 
   void set_node(int k, const NodeData& d) { set_node_parameters(solver_, k, d); }

@@ -2,6 +2,7 @@
 
 #include <aircraft_solver.hpp>
 #include <array>
+#include <ocpgen/nlp/evaluation.hpp>
 
 #include "node_parameters.hpp"
 
@@ -26,24 +27,11 @@ StageCostMeter::~StageCostMeter() = default;
 StageCost StageCostMeter::operator()(const flight::State& x, const flight::Control& u,
                                      const flight::NodeData& node0) {
   const double* p = translator_->parameters(node0).data();
+  ocpgen::nlp::NlpValue v;
+  ocpgen::nlp::add_stage_value<Model>(v, x.data(), u.data(), p);
   StageCost c;
-  std::array<double, Model::ny> r{}, w{};
-  std::array<double, Model::ny * Model::nx> rx{};
-  std::array<double, Model::ny * Model::nu> ru{};
-  Model::stage_residual(x.data(), u.data(), p, r.data(), rx.data(), ru.data());
-  Model::stage_weights(p, w.data());
-  for (int i = 0; i < Model::ny; ++i) c.tracking += 0.5 * w[i] * r[i] * r[i];
-  std::array<double, Model::nh> h{}, lh{}, uh{};
-  std::array<double, Model::nh * Model::nx> hx{};
-  std::array<double, Model::nh * Model::nu> hu{};
-  std::array<double, Model::nsh> zl{}, zu{}, Zl{}, Zu{};
-  Model::stage_constraint(x.data(), u.data(), p, h.data(), hx.data(), hu.data());
-  Model::stage_constraint_bounds(p, lh.data(), uh.data());
-  Model::stage_slack_weights(p, zl.data(), zu.data(), Zl.data(), Zu.data());
-  for (int j = 0; j < Model::nsh; ++j) {
-    const int i = Model::idxsh[j];
-    c.soft_penalty += ocpgen::rti_detail::soft_penalty(h[i], lh[i], uh[i], zl[j], zu[j], Zl[j], Zu[j]);
-  }
+  c.tracking = v.least_squares;
+  c.soft_penalty = v.soft_penalty;
   return c;
 }
 

@@ -13,13 +13,14 @@
 namespace ocpgen::emit {
 namespace {
 
-// Names of ocpgen::RtiSolver's own members: a parameter accessor with one of these names would
-// hide them. The model file's names are kept as they are, so such a model is refused.
-constexpr std::array<std::string_view, 21> reserved_names = {
+// Names of the generated solver's own members (ocpgen::RtiSolver's and solver.hpp.mustache's): a
+// parameter accessor with one of these names would hide them. The model file's names are kept as
+// they are, so such a model is refused.
+constexpr std::array<std::string_view, 24> reserved_names = {
     "parameters", "set_state_guess", "set_control_guess", "state", "control", "multipliers",
     "constraint_values", "terminal_constraint_values", "qp", "options", "qp_options", "stats",
     "preparation", "feedback", "shift", "sqp", "kkt_residual", "initialize", "initialized",
-    "default_control", "Base"};
+    "default_control", "Base", "nlp", "sqp_options", "sqp_stats"};
 
 void refuse_reserved(const ocp::Parameter& p) {
   if (std::find(reserved_names.begin(), reserved_names.end(), p.name) == reserved_names.end()) return;

@@ -42,13 +42,13 @@ const std::regex macro_families(
     "U?INT(8|16|32|64|MAX|PTR|_LEAST(8|16|32|64)|_FAST(8|16|32|64))_(MAX|MIN|C|WIDTH)|"
     "(FLT|DBL|LDBL)_[A-Z0-9_]+|FP_[A-Z0-9_]+|FE_[A-Z0-9_]+|M_[A-Z0-9_]+|EIGEN_[A-Za-z0-9_]*");
 
-// ocpgen::RtiSolver's public members (runtime/include/ocpgen/rti.hpp), the names the solver
+// ocpgen::RtiSolver's public members (runtime/include/ocpgen/rti/rti_solver.hpp), the names the solver
 // template adds, and the namespaces generated code names inside its own namespace.
 const std::vector<std::string_view> api_names = {
     "N", "nx", "nu", "np", "nh", "nhN", "dims", "State", "Control", "Parameters", "Qp", "QpSolution",
     "RtiSolver", "parameters", "set_state_guess", "set_control_guess", "state", "control", "multipliers",
     "constraint_values", "terminal_constraint_values", "qp", "options", "qp_options", "stats", "preparation",
-    "feedback", "shift", "sqp", "kkt_residual", "initialize", "initialized", "initialized_", "default_control",
+    "feedback", "shift", "sqp", "kkt_residual", "Nlp", "nlp", "sqp_options", "sqp_stats", "sqp_", "initialize", "initialized", "initialized_", "default_control",
     "start_at", "Base",
     "Model", "Solver", "StateIndex", "ControlIndex", "ocpgen", "std", "Eigen"};
 

@@ -122,7 +122,7 @@ FAULT_FAMILY(Integrations, integration_cases);
 struct SqpBudget {
   std::string name;
   double tick;    // seconds per clock reading; 0: no clock
-  double budget;  // RtiOptions::sqp_time_budget
+  double budget;  // SqpOptions::time_budget
   int max_iterations;
   Status expected;
   int min_iterations, max_iterations_taken;  // the iterations it may take before it stops
@@ -140,22 +140,22 @@ TEST_P(SqpPastItsBudget, StopsWithItsStatusAndAFiniteIterateAndTheNextRtiStepRec
   const auto du_max = solver->du_max(0);
   fake_time = 0.0;
   fake_tick = b.tick;
-  solver->options().clock = b.tick > 0.0 ? fake_clock : nullptr;
-  solver->options().sqp_time_budget = b.budget;
-  solver->options().sqp_max_iterations = b.max_iterations;
+  solver->sqp_options().clock = b.tick > 0.0 ? fake_clock : nullptr;
+  solver->sqp_options().time_budget = b.budget;
+  solver->sqp_options().max_iterations = b.max_iterations;
   const Status s = solver->sqp(x);
   EXPECT_EQ(s, b.expected) << ocpgen::to_string(s);
-  EXPECT_EQ(solver->stats().status, b.expected);
-  EXPECT_GE(solver->stats().sqp_iterations, b.min_iterations);
-  EXPECT_LE(solver->stats().sqp_iterations, b.max_iterations_taken);
-  EXPECT_TRUE(std::isfinite(solver->stats().kkt_residual));
+  EXPECT_EQ(solver->sqp_stats().status, b.expected);
+  EXPECT_GE(solver->sqp_stats().iterations, b.min_iterations);
+  EXPECT_LE(solver->sqp_stats().iterations, b.max_iterations_taken);
+  EXPECT_TRUE(std::isfinite(solver->sqp_stats().kkt_residual));
   for (int k = 0; k <= N; ++k) {
     for (const double v : solver->state(k)) ASSERT_TRUE(std::isfinite(v)) << "node " << k;
   }
   expect_applicable(solver->control(0), du_max, "the SQP's first control");
-  solver->options() = ocpgen::RtiOptions{};
+  solver->sqp_options() = ocpgen::SqpOptions{};
   const Control after = recover(*solver, x);
-  if (solver->stats().sqp_iterations == 0) {
+  if (solver->sqp_stats().iterations == 0) {
     // A deadline is a failure: the integrators start cold, as a fresh solver's do. A capped SQP
     // keeps their warm starts, which moves the next linearisation by the collocation tolerance.
     auto fresh = trimmed_solver();

@@ -34,7 +34,7 @@ TEST(SqpAgreement, LinearQuadraticSqpReachesTheIpoptOptimum) {
   const std::array<double, 2> x0{1.0, -0.5};
   const auto ipopt = ref::solve<M>(x0, ref::default_parameters<M>());
   ASSERT_TRUE(ipopt.converged) << ipopt.status_name;
-  auto rti = std::make_unique<ocpgen::RtiSolver<M>>();
+  auto rti = std::make_unique<ocpgen::RtiWithSqp<M>>();
   ASSERT_EQ(rti->sqp(x0), ocpgen::Status::success);
   EXPECT_LT(largest_difference(ipopt, *rti), 1e-7);
 }
@@ -44,11 +44,11 @@ void expect_ipopt_optimum_is_an_sqp_fixed_point() {
   const std::array<double, 2> x0{0.1, 0.0};
   const auto ipopt = ref::solve<M>(x0, ref::default_parameters<M>());
   ASSERT_TRUE(ipopt.converged) << ipopt.status_name;
-  auto rti = std::make_unique<ocpgen::RtiSolver<M>>();
+  auto rti = std::make_unique<ocpgen::RtiWithSqp<M>>();
   for (int k = 0; k <= M::N; ++k) rti->set_state_guess(k, ipopt.x[k]);
   for (int k = 0; k < M::N; ++k) rti->set_control_guess(k, ipopt.u[k]);
-  ASSERT_EQ(rti->sqp(x0), ocpgen::Status::success) << "KKT residual " << rti->stats().kkt_residual;
-  EXPECT_LE(rti->stats().sqp_iterations, 3);
+  ASSERT_EQ(rti->sqp(x0), ocpgen::Status::success) << "KKT residual " << rti->sqp_stats().kkt_residual;
+  EXPECT_LE(rti->sqp_stats().iterations, 3);
   EXPECT_LT(largest_difference(ipopt, *rti), 1e-8);
 }
 

@@ -218,23 +218,25 @@ inline ref::Options ipopt_options() {
   return o;
 }
 
-// The QP Hessian of the full SQP (ocpgen::RtiOptions): Gauss-Newton, plus the path rows'
+// The QP Hessian of the full SQP (ocpgen::SqpOptions::hessian): Gauss-Newton, plus the path rows'
 // curvature, or the Lagrangian's Hessian.
 enum class SqpHessian { gauss_newton, constraint_curvature, exact };
 
 // The full SQP from `guess` with the same parameters, to its default KKT tolerance 1e-8 (the
 // residual stalls near 3e-10 in double precision).
 template <ocpgen::OcpModel M>
-std::unique_ptr<ocpgen::RtiSolver<M>> sqp_from(const std::array<double, M::nx>& x0, const ref::Parameters<M>& p,
+std::unique_ptr<ocpgen::RtiWithSqp<M>> sqp_from(const std::array<double, M::nx>& x0, const ref::Parameters<M>& p,
                                                const ref::Guess<M>& guess, ocpgen::Status& status,
                                                SqpHessian hessian = SqpHessian::gauss_newton) {
-  auto solver = std::make_unique<ocpgen::RtiSolver<M>>();
-  solver->options().sqp_constraint_curvature = hessian == SqpHessian::constraint_curvature;
-  solver->options().sqp_exact_hessian = hessian == SqpHessian::exact;
+  auto solver = std::make_unique<ocpgen::RtiWithSqp<M>>();
+  using Mode = ocpgen::nlp::HessianMode;
+  solver->sqp_options().hessian = hessian == SqpHessian::exact                  ? Mode::exact
+                                  : hessian == SqpHessian::constraint_curvature ? Mode::constraint_curvature
+                                                                                : Mode::gauss_newton;
   for (int k = 0; k <= M::N; ++k) solver->parameters(k) = p[k];
   for (int k = 0; k <= M::N; ++k) solver->set_state_guess(k, guess.x[k]);
   for (int k = 0; k < M::N; ++k) solver->set_control_guess(k, guess.u[k]);
-  solver->options().sqp_max_iterations = 200;
+  solver->sqp_options().max_iterations = 200;
   status = solver->sqp(x0);
   return solver;
 }

@@ -163,17 +163,17 @@ Outcome expect_sqp_reaches_ipopt(const Case& c, const char* label,
   ocpgen::Status status{};
   const auto sqp = agreement::sqp_from<Model>(c.x0, c.p, c.guess, status, hessian);
   EXPECT_EQ(status, ocpgen::Status::success)
-      << label << ": SQP status " << static_cast<int>(status) << " after " << sqp->stats().sqp_iterations
-      << " iterations, KKT residual " << sqp->stats().kkt_residual;
+      << label << ": SQP status " << static_cast<int>(status) << " after " << sqp->sqp_stats().iterations
+      << " iterations, KKT residual " << sqp->sqp_stats().kkt_residual;
   const auto a = agreement::trajectory_of(out.ipopt);
   const auto b = agreement::trajectory_of(*sqp);
   const agreement::Comparison d = agreement::compare<Model>(a, b, c.p);
   std::printf("%s: Ipopt %d iterations %.3f s CPU, f = %.12g; SQP %d iterations (%d with curvature, "
               "%ld projected, %ld Gauss-Newton fallbacks), KKT %.2e; primal %.2e, objective %.2e, %d active rows, "
               "%zu differ\n",
-              label, out.ipopt.iterations, out.ipopt.cpu_time, out.ipopt.objective, sqp->stats().sqp_iterations,
-              sqp->stats().curvature_steps, sqp->stats().curvature_projections, sqp->stats().curvature_fallbacks,
-              sqp->stats().kkt_residual, d.primal,
+              label, out.ipopt.iterations, out.ipopt.cpu_time, out.ipopt.objective, sqp->sqp_stats().iterations,
+              sqp->sqp_stats().curvature_steps, sqp->sqp_stats().curvature_projections, sqp->sqp_stats().curvature_fallbacks,
+              sqp->sqp_stats().kkt_residual, d.primal,
               d.objective, d.active_rows, d.active_set_differences.size());
   EXPECT_NEAR(agreement::objective(a, c.p), out.ipopt.objective, 1e-8 * std::abs(out.ipopt.objective))
       << "the test's objective is not Ipopt's";
@@ -326,7 +326,7 @@ TEST_F(AircraftAgainstIpopt, UTurnWithEnvelopeRowsBeyondTheirLimits) {
 // their limits and none beyond. Measured: the Gauss-Newton SQP ends 200 iterations at KKT 0.16
 // (primal 5e-2 off, envelope row 4 inside its limit at node 4); with the path rows' curvature it
 // agrees in 105 iterations, all but the first with the QP's indefinite node blocks projected
-// (rti_curvature.hpp).
+// (nlp/hessian.hpp).
 TEST_F(AircraftAgainstIpopt, UTurnOnItsEnvelopeLimitsWithTheConstraintCurvature) {
   const Outcome out = expect_sqp_reaches_ipopt(uturn_case(7.0), "uturn at 7 s, constraint curvature",
                                                agreement::SqpHessian::constraint_curvature);
@@ -366,7 +366,7 @@ ref::Guess<Model> cleared_guess(ref::Guess<Model> g, const RuntimeData& data) {
 // both solvers converge, Ipopt to f = 10014.2 and the SQP to f = 10199.4. So the criteria are
 // checked where each solver starts from the other's solution. Two things make this case hard
 // (measured, docs/reference.md "The obstacle case"):
-// - The SQP uses the Lagrangian's Hessian (RtiOptions::sqp_exact_hessian). The obstacle's L1
+// - The SQP uses the Lagrangian's Hessian (SqpOptions::hessian = exact). The obstacle's L1
 //   weight 1e4 makes the continuity multipliers large, and with Gauss-Newton (and with the path
 //   rows' curvature alone) the iteration started at Ipopt's optimum expands each step by 2.1-2.4:
 //   that optimum repels full steps, and the line search cannot resolve the decrease below them.
@@ -380,7 +380,7 @@ TEST_F(AircraftAgainstIpopt, ObstacleOnThePath) {
   const ref::Guess<Model> guess = cleared_guess(flown_guess(x0, data.p, trim()), data);
   ocpgen::Status status{};
   const auto sqp = agreement::sqp_from<Model>(x0, data.p, guess, status, agreement::SqpHessian::exact);
-  ASSERT_EQ(status, ocpgen::Status::success) << "KKT residual " << sqp->stats().kkt_residual;
+  ASSERT_EQ(status, ocpgen::Status::success) << "KKT residual " << sqp->sqp_stats().kkt_residual;
   const ref::Solution<Model> ipopt = ref::solve<Model>(x0, data.p, guess, agreement::ipopt_options());
   ASSERT_TRUE(ipopt.converged) << ipopt.status_name;
   ref::Options unscaled = agreement::ipopt_options();

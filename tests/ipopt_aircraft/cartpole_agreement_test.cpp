@@ -45,8 +45,8 @@ std::vector<agreement::Row> expect_sqp_reaches_ipopt(const Case& c, const char* 
   ocpgen::Status status{};
   const auto sqp = agreement::sqp_from<Model>(c.x0, c.p, guess, status);
   EXPECT_EQ(status, ocpgen::Status::success)
-      << label << ": SQP status " << static_cast<int>(status) << " after " << sqp->stats().sqp_iterations
-      << " iterations, KKT residual " << sqp->stats().kkt_residual;
+      << label << ": SQP status " << static_cast<int>(status) << " after " << sqp->sqp_stats().iterations
+      << " iterations, KKT residual " << sqp->sqp_stats().kkt_residual;
   const auto a = agreement::trajectory_of(ipopt);
   const auto b = agreement::trajectory_of(*sqp);
   const agreement::Comparison d = agreement::compare<Model>(a, b, c.p);
@@ -56,7 +56,7 @@ std::vector<agreement::Row> expect_sqp_reaches_ipopt(const Case& c, const char* 
   }
   std::printf("%s: Ipopt %d iterations %.3f s CPU, f = %.12g; SQP %d iterations; primal %.2e, objective %.2e, "
               "%d active rows, %zu differ\n",
-              label, ipopt.iterations, ipopt.cpu_time, ipopt.objective, sqp->stats().sqp_iterations, d.primal,
+              label, ipopt.iterations, ipopt.cpu_time, ipopt.objective, sqp->sqp_stats().iterations, d.primal,
               d.objective, d.active_rows, d.active_set_differences.size());
   EXPECT_NEAR(agreement::objective(a, c.p), ipopt.objective, 1e-8 * std::abs(ipopt.objective))
       << "the test's objective is not Ipopt's";
@@ -124,7 +124,7 @@ TEST(CartpoleAgainstIpopt, ObstacleAboveTheTipsWayHasTwoLocalMinima) {
   const ref::Guess<Model> guess = straight_line_guess(x0);
   ocpgen::Status status{};
   const auto sqp = agreement::sqp_from<Model>(x0, p, guess, status);
-  ASSERT_EQ(status, ocpgen::Status::success) << "KKT residual " << sqp->stats().kkt_residual;
+  ASSERT_EQ(status, ocpgen::Status::success) << "KKT residual " << sqp->sqp_stats().kkt_residual;
   const auto ipopt = ref::solve<Model>(x0, p, guess, agreement::ipopt_options());
   ASSERT_TRUE(ipopt.converged) << ipopt.status_name;
   const auto sqp_point = agreement::trajectory_of(*sqp);
@@ -143,8 +143,8 @@ TEST(CartpoleAgainstIpopt, ObstacleAboveTheTipsWayHasTwoLocalMinima) {
   EXPECT_LT(at_ipopt.objective, 1e-8);
   EXPECT_TRUE(at_ipopt.active_set_differences.empty());
   std::printf("two minima: Ipopt f = %.10g, SQP f = %.10g (%d iterations); cross-started: %d Ipopt, %d SQP iterations\n",
-              ipopt.objective, agreement::objective<Model>(sqp_point, p), sqp->stats().sqp_iterations,
-              ipopt_again.iterations, sqp_again->stats().sqp_iterations);
+              ipopt.objective, agreement::objective<Model>(sqp_point, p), sqp->sqp_stats().iterations,
+              ipopt_again.iterations, sqp_again->sqp_stats().iterations);
 }
 
 // The NMPC warm start (reference/shifted_solution.hpp): node k takes node k+1's variables and

@@ -93,7 +93,7 @@ std::string between(const std::string& text, const std::string& from, const std:
 // The public names of ocpgen::RtiSolver and of what solver.hpp.mustache declares (a model symbol
 // spelled SYMBOL).
 std::set<std::string> generated_solver_names() {
-  std::set<std::string> names = declared_names(between(read("runtime/include/ocpgen/rti.hpp"), " public:", " private:"));
+  std::set<std::string> names = declared_names(between(read("runtime/include/ocpgen/rti/rti_solver.hpp"), " public:", " private:"));
   std::string solver = read("templates/solver.hpp.mustache");
   solver = solver.substr(solver.find("namespace <%name%> {") + 20);
   std::string plain;

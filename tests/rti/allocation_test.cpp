@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "allocation_counter.hpp"
-#include "ocpgen/rti.hpp"
+#include "ocpgen/rti/rti_with_sqp.hpp"
 #include "oscillator.hpp"
 #include "pendulum.hpp"
 #include "speed_limit.hpp"
@@ -20,8 +20,8 @@ using ocpgen::Status;
 
 template <class M>
 void expect_no_allocation(const char* name) {
-  auto solver = std::make_unique<ocpgen::RtiSolver<M>>();  // the one allocation, before counting
-  std::printf("sizeof(RtiSolver<%s>) = %zu bytes\n", name, sizeof(ocpgen::RtiSolver<M>));
+  auto solver = std::make_unique<ocpgen::RtiWithSqp<M>>();  // the one allocation, before counting
+  std::printf("sizeof(RtiSolver<%s>) = %zu bytes, with an SqpSolver %zu\n", name, sizeof(ocpgen::RtiSolver<M>), sizeof(ocpgen::RtiWithSqp<M>));
   std::array<double, M::nx> x{};
   x[0] = 0.3;
   std::array<double, M::nu> u{};
@@ -59,10 +59,10 @@ TEST(RtiAllocation, NoAllocationWithCollocation) {
 // (linalg/semidefinite_projection.hpp), then converges with the curvature.
 TEST(RtiAllocation, NoAllocationOnTheCurvatureSafeguardsPath) {
   using M = test_models::SpeedLimit;
-  auto solver = std::make_unique<ocpgen::RtiSolver<M>>();
-  solver->options().sqp_constraint_curvature = true;
-  solver->options().rti_constraint_curvature = true;
-  solver->options().sqp_tolerance = 1e-9;
+  auto solver = std::make_unique<ocpgen::RtiWithSqp<M>>();
+  solver->sqp_options().hessian = ocpgen::nlp::HessianMode::constraint_curvature;
+  solver->options().hessian = ocpgen::nlp::HessianMode::constraint_curvature;
+  solver->sqp_options().tolerance = 1e-9;
   for (int k = 0; k < M::N; ++k) solver->multipliers().lam_lg[k](0) = 10.0;
   const std::array<double, M::nx> x0{0.0, 0.0};
   std::array<double, M::nu> u{};
@@ -71,7 +71,7 @@ TEST(RtiAllocation, NoAllocationOnTheCurvatureSafeguardsPath) {
   EXPECT_EQ(solver->preparation(), Status::success);
   EXPECT_EQ(solver->feedback(x0, u), Status::success);
   EXPECT_EQ(ocpgen::testing::allocation_count() - before, 0);
-  EXPECT_EQ(solver->stats().curvature_projections, 1) << "the projection ran";
+  EXPECT_EQ(solver->sqp_stats().curvature_projections, 1) << "the projection ran";
 }
 
 }  // namespace

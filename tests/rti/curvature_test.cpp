@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "control_gradient.hpp"
-#include "ocpgen/rti.hpp"
+#include "ocpgen/rti/rti_with_sqp.hpp"
 #include "speed_limit.hpp"
 
 namespace {
@@ -25,11 +25,11 @@ static_assert(ocpgen::HasSecondDerivatives<M>);
 
 constexpr std::array<double, M::nx> x0{0.0, 0.0};
 
-std::unique_ptr<ocpgen::RtiSolver<M>> solver_with(bool curvature, int max_iterations) {
-  auto solver = std::make_unique<ocpgen::RtiSolver<M>>();
-  solver->options().sqp_constraint_curvature = curvature;
-  solver->options().sqp_max_iterations = max_iterations;
-  solver->options().sqp_tolerance = 1e-9;
+std::unique_ptr<ocpgen::RtiWithSqp<M>> solver_with(bool curvature, int max_iterations) {
+  auto solver = std::make_unique<ocpgen::RtiWithSqp<M>>();
+  solver->sqp_options().hessian = curvature ? ocpgen::nlp::HessianMode::constraint_curvature : ocpgen::nlp::HessianMode::gauss_newton;
+  solver->sqp_options().max_iterations = max_iterations;
+  solver->sqp_options().tolerance = 1e-9;
   return solver;
 }
 
@@ -47,7 +47,7 @@ double penalised_cost(const std::vector<double>& u) {
   return cost + 0.5 * M::w_v * (v - vref) * (v - vref);
 }
 
-double largest_cost_gradient(const ocpgen::RtiSolver<M>& solver) {
+double largest_cost_gradient(const ocpgen::RtiWithSqp<M>& solver) {
   std::vector<double> u(M::N);
   for (int k = 0; k < M::N; ++k) u[k] = solver.control(k)[0];
   return rti_test::largest_control_gradient(u, penalised_cost);
@@ -58,20 +58,20 @@ TEST(RtiConstraintCurvature, ConvergesInAFewStepsWhereGaussNewtonStalls) {
   // 3e-6 and 1e-5 (steps 1 and 1/2) for the remaining 180 of 200.
   auto gauss_newton = solver_with(false, 100);
   EXPECT_EQ(gauss_newton->sqp(x0), Status::max_iterations);
-  EXPECT_GT(gauss_newton->stats().kkt_residual, 1e-7);
-  EXPECT_EQ(gauss_newton->stats().curvature_steps, 0);
+  EXPECT_GT(gauss_newton->sqp_stats().kkt_residual, 1e-7);
+  EXPECT_EQ(gauss_newton->sqp_stats().curvature_steps, 0);
 
   // Measured: 5 iterations to KKT 1.5e-10 (one step at a time: 3, 1.4, 0.12, 7e-4, 1.5e-10,
   // quadratic once the multipliers are at W); the first two without curvature (the row's linear
   // part at v = 0 is zero, and so are its first multipliers).
   auto exact = solver_with(true, 100);
-  ASSERT_EQ(exact->sqp(x0), Status::success) << "KKT " << exact->stats().kkt_residual;
+  ASSERT_EQ(exact->sqp(x0), Status::success) << "KKT " << exact->sqp_stats().kkt_residual;
   std::printf("Gauss-Newton: %d iterations, KKT %.2e; with curvature: %d iterations (%d with it), KKT %.2e\n",
-              gauss_newton->stats().sqp_iterations, gauss_newton->stats().kkt_residual,
-              exact->stats().sqp_iterations, exact->stats().curvature_steps, exact->stats().kkt_residual);
-  EXPECT_LE(exact->stats().sqp_iterations, 7);
-  EXPECT_GE(exact->stats().curvature_steps, 2);
-  EXPECT_EQ(exact->stats().curvature_fallbacks, 0);
+              gauss_newton->sqp_stats().iterations, gauss_newton->sqp_stats().kkt_residual,
+              exact->sqp_stats().iterations, exact->sqp_stats().curvature_steps, exact->sqp_stats().kkt_residual);
+  EXPECT_LE(exact->sqp_stats().iterations, 7);
+  EXPECT_GE(exact->sqp_stats().curvature_steps, 2);
+  EXPECT_EQ(exact->sqp_stats().curvature_fallbacks, 0);
   EXPECT_LT(largest_cost_gradient(*exact), 1e-6);
   // The rows are beyond their limit, their multipliers at the L1 weight plus the L2 part.
   for (int k = 2; k < M::N; ++k) {
@@ -88,28 +88,28 @@ TEST(RtiConstraintCurvature, ANonconvexQpIsSolvedAgainWithItsIndefiniteBlocksPro
   // v's eigenvalue projected to 0 it is solved.
   auto solver = solver_with(true, 100);
   for (int k = 0; k < M::N; ++k) solver->multipliers().lam_lg[k](0) = 10.0;
-  ASSERT_EQ(solver->sqp(x0), Status::success) << "KKT " << solver->stats().kkt_residual;
-  EXPECT_EQ(solver->stats().curvature_projections, 1);
-  EXPECT_EQ(solver->stats().curvature_fallbacks, 0);
-  EXPECT_LE(solver->stats().sqp_iterations, 7);
+  ASSERT_EQ(solver->sqp(x0), Status::success) << "KKT " << solver->sqp_stats().kkt_residual;
+  EXPECT_EQ(solver->sqp_stats().curvature_projections, 1);
+  EXPECT_EQ(solver->sqp_stats().curvature_fallbacks, 0);
+  EXPECT_LE(solver->sqp_stats().iterations, 7);
   EXPECT_LT(largest_cost_gradient(*solver), 1e-6);
 }
 
 TEST(RtiConstraintCurvature, ANonFiniteCurvatureFallsBackToGaussNewtonForThatIteration) {
   auto solver = solver_with(true, 100);
   solver->multipliers().lam_ug[3](0) = NAN;
-  ASSERT_EQ(solver->sqp(x0), Status::success) << "KKT " << solver->stats().kkt_residual;
-  EXPECT_EQ(solver->stats().curvature_fallbacks, 1);
-  EXPECT_LE(solver->stats().sqp_iterations, 7);
+  ASSERT_EQ(solver->sqp(x0), Status::success) << "KKT " << solver->sqp_stats().kkt_residual;
+  EXPECT_EQ(solver->sqp_stats().curvature_fallbacks, 1);
+  EXPECT_LE(solver->sqp_stats().iterations, 7);
   EXPECT_LT(largest_cost_gradient(*solver), 1e-6);
 }
 
 TEST(RtiConstraintCurvature, AddsTheMultiplierWeightedRowHessiansOnlyWhenAsked) {
   // h = v^2: d2h/dv2 = 2, weighted by lam_u - lam_l in the QP's sign convention.
   for (const bool curvature : {false, true}) {
-    auto solver = std::make_unique<ocpgen::RtiSolver<M>>();
-    EXPECT_FALSE(solver->options().rti_constraint_curvature) << "off by default for the RTI";
-    solver->options().rti_constraint_curvature = curvature;
+    auto solver = std::make_unique<ocpgen::RtiWithSqp<M>>();
+    EXPECT_EQ(solver->options().hessian, ocpgen::nlp::HessianMode::gauss_newton) << "off by default for the RTI";
+    solver->options().hessian = curvature ? ocpgen::nlp::HessianMode::constraint_curvature : ocpgen::nlp::HessianMode::gauss_newton;
     for (int k = 0; k < M::N; ++k) {
       solver->multipliers().lam_ug[k](0) = 0.75;
       solver->multipliers().lam_lg[k](0) = 0.25;

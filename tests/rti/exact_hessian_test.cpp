@@ -1,4 +1,4 @@
-// sqp() with the Lagrangian's Hessian (RtiOptions::sqp_exact_hessian, rti_curvature.hpp) on the
+// sqp() with the Lagrangian's Hessian (SqpOptions::hessian = exact, nlp/model_curvature.hpp) on the
 // speed-limit double integrator of speed_limit.hpp given quadratic drag, v' = u - c v^2: the
 // continuity multipliers then carry curvature that neither Gauss-Newton nor the path rows' term
 // has (d2(pi' Phi)/dv2 ~ -2 c dt pi_v), which the exact option adds by differencing the
@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "control_gradient.hpp"
-#include "ocpgen/rti.hpp"
+#include "ocpgen/rti/rti_with_sqp.hpp"
 #include "speed_limit.hpp"
 
 namespace {
@@ -50,13 +50,12 @@ using M = DraggedSpeedLimit;
 static_assert(ocpgen::HasSecondDerivatives<M>);
 constexpr std::array<double, M::nx> x0{0.0, 0.0};
 
-std::unique_ptr<ocpgen::RtiSolver<M>> solved(bool exact) {
-  auto solver = std::make_unique<ocpgen::RtiSolver<M>>();
-  solver->options().sqp_constraint_curvature = true;
-  solver->options().sqp_exact_hessian = exact;
-  solver->options().sqp_max_iterations = 100;
-  solver->options().sqp_tolerance = 1e-9;
-  EXPECT_EQ(solver->sqp(x0), ocpgen::Status::success) << "exact " << exact << ", KKT " << solver->stats().kkt_residual;
+std::unique_ptr<ocpgen::RtiWithSqp<M>> solved(bool exact) {
+  auto solver = std::make_unique<ocpgen::RtiWithSqp<M>>();
+  solver->sqp_options().hessian = exact ? ocpgen::nlp::HessianMode::exact : ocpgen::nlp::HessianMode::constraint_curvature;
+  solver->sqp_options().max_iterations = 100;
+  solver->sqp_options().tolerance = 1e-9;
+  EXPECT_EQ(solver->sqp(x0), ocpgen::Status::success) << "exact " << exact << ", KKT " << solver->sqp_stats().kkt_residual;
   return solver;
 }
 
@@ -81,9 +80,9 @@ TEST(RtiExactHessian, ConvergesInFewerIterationsToAStationaryPoint) {
   const auto path_rows = solved(false);
   const auto exact = solved(true);
   std::printf("path rows' curvature: %d iterations; Lagrangian Hessian: %d iterations (%d with it)\n",
-              path_rows->stats().sqp_iterations, exact->stats().sqp_iterations, exact->stats().curvature_steps);
-  EXPECT_LT(exact->stats().sqp_iterations, path_rows->stats().sqp_iterations);
-  EXPECT_GT(exact->stats().curvature_steps, 0);
+              path_rows->sqp_stats().iterations, exact->sqp_stats().iterations, exact->sqp_stats().curvature_steps);
+  EXPECT_LT(exact->sqp_stats().iterations, path_rows->sqp_stats().iterations);
+  EXPECT_GT(exact->sqp_stats().curvature_steps, 0);
   std::vector<double> u(M::N);
   double apart = 0.0;
   for (int k = 0; k < M::N; ++k) {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <memory>
 
-#include "ocpgen/rti.hpp"
+#include "ocpgen/rti/rti_solver.hpp"
 #include "pendulum.hpp"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <array>
 #include <memory>
 
-#include "ocpgen/rti.hpp"
+#include "ocpgen/rti/rti_solver.hpp"
 #include "oscillator.hpp"
 
 namespace {

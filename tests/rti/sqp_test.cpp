@@ -10,48 +10,42 @@
 #include <vector>
 
 #include "control_gradient.hpp"
-#include "ocpgen/rti.hpp"
+#include "ocpgen/nlp/evaluation.hpp"
+#include "ocpgen/rti/rti_with_sqp.hpp"
 #include "pendulum.hpp"
 
 namespace {
 
 using ocpgen::Status;
 
+// The least-squares cost of the plan u flown from x0 (single shooting), through the NLP's own
+// value functions (nlp/evaluation.hpp).
 template <class M>
 double single_shooting_cost(const std::array<double, M::nx>& x0, std::vector<double> u) {
   ocpgen::Erk4<M> integrator;
   const auto p = M::default_parameters;
   std::array<double, M::nx> x = x0, next{};
-  std::array<double, M::ny> r{}, w{};
-  std::array<double, M::ny * M::nx> Jx{};
-  std::array<double, M::ny * M::nu> Ju{};
-  M::stage_weights(p.data(), w.data());
-  double cost = 0.0;
+  ocpgen::nlp::NlpValue v;
   for (int k = 0; k < M::N; ++k) {
-    M::stage_residual(x.data(), &u[k], p.data(), r.data(), Jx.data(), Ju.data());
-    for (int i = 0; i < M::ny; ++i) cost += 0.5 * w[i] * r[i] * r[i];
+    ocpgen::nlp::add_stage_value<M>(v, x.data(), &u[k], p.data());
     integrator.integrate(x.data(), &u[k], p.data(), next.data(), nullptr, nullptr);
     x = next;
   }
-  std::array<double, M::nyN> rN{}, wN{};
-  std::array<double, M::nyN * M::nx> JN{};
-  M::terminal_residual(x.data(), p.data(), rN.data(), JN.data());
-  M::terminal_weights(p.data(), wN.data());
-  for (int i = 0; i < M::nyN; ++i) cost += 0.5 * wN[i] * rN[i] * rN[i];
-  return cost;
+  ocpgen::nlp::add_terminal_value<M>(v, x.data(), p.data());
+  return v.least_squares;
 }
 
 TEST(RtiSqp, ConvergesFastToAStationaryPointOfTheNonlinearProblem) {
   using M = test_models::Pendulum<ocpgen::IntegratorKind::explicit_rk4, 4, 2>;
-  auto solver = std::make_unique<ocpgen::RtiSolver<M>>();
+  auto solver = std::make_unique<ocpgen::RtiWithSqp<M>>();
   const std::array<double, 2> x0{0.25, 0.0};  // far enough to be nonlinear, no bound active
-  solver->options().sqp_tolerance = 1e-9;
+  solver->sqp_options().tolerance = 1e-9;
   // One iteration per call, to watch the KKT residual of every iterate.
-  solver->options().sqp_max_iterations = 1;
+  solver->sqp_options().max_iterations = 1;
   std::vector<double> kkt;
   for (int it = 0; it < 25; ++it) {
     const Status s = solver->sqp(x0);
-    kkt.push_back(solver->stats().kkt_residual);
+    kkt.push_back(solver->sqp_stats().kkt_residual);
     if (s == Status::success) break;
     ASSERT_EQ(s, Status::max_iterations) << "iteration " << it;
   }
@@ -77,13 +71,13 @@ TEST(RtiSqp, ConvergesFastToAStationaryPointOfTheNonlinearProblem) {
 
 TEST(RtiSqp, ConvergesWithActiveBoundsAndSoftConstraintsUsingRadau) {
   using M = test_models::Pendulum<ocpgen::IntegratorKind::radau_iia, 2, 2, 2>;
-  auto solver = std::make_unique<ocpgen::RtiSolver<M>>();
+  auto solver = std::make_unique<ocpgen::RtiWithSqp<M>>();
   for (int k = 0; k <= M::N; ++k) solver->parameters(k)[1] = 6.0;  // tighter |u| <= 6
   const std::array<double, 2> x0{0.5, 0.3};
-  solver->options().sqp_tolerance = 1e-8;
-  solver->options().sqp_max_iterations = 40;
-  ASSERT_EQ(solver->sqp(x0), Status::success) << "kkt " << solver->stats().kkt_residual;
-  EXPECT_LT(solver->stats().kkt_residual, 1e-8);
+  solver->sqp_options().tolerance = 1e-8;
+  solver->sqp_options().max_iterations = 40;
+  ASSERT_EQ(solver->sqp(x0), Status::success) << "kkt " << solver->sqp_stats().kkt_residual;
+  EXPECT_LT(solver->sqp_stats().kkt_residual, 1e-8);
   EXPECT_NEAR(solver->control(0)[0], -6.0, 1e-6);    // the bound is active at the start
   EXPECT_LT(std::abs(solver->state(M::N)[0]), 0.5);  // 1 s horizon, saturated: partly back
 }
@@ -96,15 +90,15 @@ double ticking_clock() noexcept {
 
 TEST(RtiSqp, StopsAtTheDeadlineWithTheBestIterateSoFar) {
   using M = test_models::Pendulum<ocpgen::IntegratorKind::explicit_rk4, 4, 2>;
-  auto solver = std::make_unique<ocpgen::RtiSolver<M>>();
-  solver->options().clock = ticking_clock;
-  solver->options().sqp_time_budget = 8.5;  // a few iterations: the clock is read ~3 times each
-  solver->options().sqp_tolerance = 1e-14;
+  auto solver = std::make_unique<ocpgen::RtiWithSqp<M>>();
+  solver->sqp_options().clock = ticking_clock;
+  solver->sqp_options().time_budget = 8.5;  // a few iterations: the clock is read ~3 times each
+  solver->sqp_options().tolerance = 1e-14;
   const std::array<double, 2> x0{0.25, 0.0};
   EXPECT_EQ(solver->sqp(x0), Status::deadline);
-  EXPECT_GE(solver->stats().sqp_iterations, 1);
-  EXPECT_LT(solver->stats().sqp_iterations, 5);
-  EXPECT_GT(solver->stats().sqp_time, 0.0);
+  EXPECT_GE(solver->sqp_stats().iterations, 1);
+  EXPECT_LT(solver->sqp_stats().iterations, 5);
+  EXPECT_GT(solver->sqp_stats().time, 0.0);
   EXPECT_TRUE(std::isfinite(solver->control(0)[0]));
   EXPECT_NE(solver->control(0)[0], 0.0);
 }

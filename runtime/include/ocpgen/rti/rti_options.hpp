@@ -1,0 +1,41 @@
+#pragma once
+// Options and statistics of ocpgen::RtiSolver.
+#include "ocpgen/nlp/clock.hpp"
+#include "ocpgen/nlp/hessian.hpp"
+#include "ocpgen/nlp/state.hpp"
+#include "ocpgen/status.hpp"
+
+namespace ocpgen {
+
+struct RtiOptions {
+  int qp_max_iterations = 50;  // the QP iteration cap (bounded-time mode)
+  // A QP stopped by its cap with a finite iterate is still used (the status says max_iterations);
+  // false treats it as a failure (the safe control is returned and the iterate is kept).
+  bool accept_capped_qp = true;
+  double hessian_regularisation = 0.0;  // added to diag(Q), diag(R) of the Gauss-Newton Hessian
+  // constraint_curvature adds the path rows' curvature, weighted by the last QP's multipliers, to
+  // the Gauss-Newton Hessian in preparation() (nlp/hessian.hpp; exact acts as it here: the RTI
+  // has no second derivatives of the dynamics). A feedback QP that fails with it is solved again
+  // with its indefinite node blocks projected, then with Gauss-Newton (nlp/regularisation.hpp).
+  // Ignored unless the model has second derivatives.
+  nlp::HessianMode hessian = nlp::HessianMode::gauss_newton;
+  // feedback() calls in a row whose linearisation fails with finite data (numerical_failure)
+  // after which the iterate is rebuilt from the measured state: x0 at every node, the plan's
+  // controls clipped into their bounds, multipliers zeroed; then prepared again
+  // (RtiStats::iterate_resets). A plan that left the model's domain (the prediction from a
+  // 300 m/s state, say) otherwise fails every later preparation. The first failure keeps the
+  // plan and returns its safe control. 0: never.
+  int reseat_after_failures = 2;
+  ClockFunction clock = nullptr;  // optional: times every phase
+};
+
+// The QP counters (nlp/state.hpp) count the QPs of these calls.
+struct RtiStats : nlp::QpCounters {
+  Status status = Status::success;  // of the last preparation/feedback call
+  long preparations = 0, feedbacks = 0, shifts = 0, failures = 0;
+  long iterate_resets = 0;  // RtiOptions::reseat_after_failures
+  // seconds of the last call of each phase, when options.clock is set
+  double preparation_time = 0.0, feedback_time = 0.0;
+};
+
+}  // namespace ocpgen

@@ -1,0 +1,169 @@
+#pragma once
+// ocpgen::RtiSolver<M>: the real-time iteration on the NLP layer (nlp/ocp_nlp.hpp). Diehl, Bock,
+// Schloeder, SIAM J. Control Optim. 43(5), 2005, as used by Gros, Quirynen, Diehl, CDC 2012:
+// preparation() linearises at the current iterate (integration with sensitivities, residuals,
+// constraints: everything that does not need the new state), feedback(x0) embeds the measured
+// state as the QP's fixed x_0, solves the QP, takes the full step and returns u0; shift() moves
+// the iterate one interval forward. On any failure the iterate is kept and the returned control
+// is its first one (after shift(): the previous plan's next control). The full SQP on the same
+// iterate is sqp/sqp_solver.hpp (SqpSolver::solve(rti.nlp(), x0)).
+#include <array>
+
+#include "ocpgen/integrators/all_finite.hpp"
+#include "ocpgen/model.hpp"
+#include "ocpgen/nlp/ocp_nlp.hpp"
+#include "ocpgen/nlp/regularisation.hpp"
+#include "ocpgen/rti/rti_options.hpp"
+#include "ocpgen/status.hpp"
+
+namespace ocpgen {
+
+template <OcpModel M>
+class RtiSolver {
+ public:
+  using Model = M;
+  using Nlp = nlp::OcpNlp<M>;
+  static constexpr int N = M::N, nx = M::nx, nu = M::nu, np = M::np;
+  static constexpr int nh = M::nh, nhN = M::nhN;
+  static constexpr qp::Dims dims = Nlp::dims;
+  using State = std::array<double, nx>;
+  using Control = std::array<double, nu>;
+  using Parameters = std::array<double, np>;
+  using Qp = typename Nlp::Qp;
+  using QpSolution = typename Nlp::QpSolution;
+
+  // Per-node data, k = 0..N, initialised from M::default_parameters.
+  Parameters& parameters(int k) noexcept { return nlp_.iterate.p[k]; }
+  const Parameters& parameters(int k) const noexcept { return nlp_.iterate.p[k]; }
+
+  // The iterate: states k = 0..N, controls k = 0..N-1.
+  void set_state_guess(int k, const State& x) noexcept;
+  void set_control_guess(int k, const Control& u) noexcept;
+  const State& state(int k) const noexcept { return nlp_.iterate.x[k]; }
+  const Control& control(int k) const noexcept { return nlp_.iterate.u[k]; }
+
+  // Multipliers and slacks of the iterate (the last accepted QP solution, QP sign conventions:
+  // see qp/ocp_qp.hpp); x and u in it are the last step. Writable so a user can restore them.
+  QpSolution& multipliers() noexcept { return nlp_.iterate.multipliers; }
+  const QpSolution& multipliers() const noexcept { return nlp_.iterate.multipliers; }
+  // Path-constraint values h at the point of the last linearisation: k = 0..N-1, and at N.
+  const std::array<double, nh>& constraint_values(int k) const noexcept { return nlp_.h[k]; }
+  const std::array<double, nhN>& terminal_constraint_values() const noexcept { return nlp_.hN; }
+  // The QP of the last linearisation (x0 as of the last feedback), for inspection.
+  const Qp& qp() const noexcept { return nlp_.qp; }
+
+  RtiOptions& options() noexcept { return options_; }
+  const RtiOptions& options() const noexcept { return options_; }
+  qp::IpmOptions& qp_options() noexcept { return nlp_.ipm.options(); }
+  const RtiStats& stats() const noexcept { return stats_; }
+  // The NLP layer this solver iterates on, for a second solver on the same iterate.
+  Nlp& nlp() noexcept { return nlp_; }
+  const Nlp& nlp() const noexcept { return nlp_; }
+
+  Status preparation() noexcept;
+  Status feedback(const State& x0, Control& u0) noexcept;
+  void shift() noexcept;
+
+  // Max-norm KKT residual of the multiple-shooting NLP at the last linearisation's point with
+  // the stored multipliers and slacks (stationarity, dynamics and x0 = x_0, inequalities,
+  // complementarity), or infinity if that linearisation failed or the iterate moved since.
+  double kkt_residual(const State& x0) const noexcept { return nlp_.kkt_residual(x0); }
+
+ private:
+  Status prepare_for_feedback(const State& x0) noexcept;
+  Status solve_feedback_qp(const State& x0) noexcept;
+  double now() const noexcept { return options_.clock != nullptr ? options_.clock() : 0.0; }
+  double elapsed_since(double start) const noexcept { return options_.clock != nullptr ? options_.clock() - start : 0.0; }
+  Status finish(Status s) noexcept;
+
+  Nlp nlp_;
+  RtiOptions options_;
+  RtiStats stats_;
+};
+
+template <OcpModel M>
+void RtiSolver<M>::set_state_guess(int k, const State& x) noexcept {
+  nlp_.iterate.x[k] = x;
+  nlp_.state.iterate_moved();
+}
+
+template <OcpModel M>
+void RtiSolver<M>::set_control_guess(int k, const Control& u) noexcept {
+  nlp_.iterate.u[k] = u;
+  nlp_.state.iterate_moved();
+}
+
+template <OcpModel M>
+Status RtiSolver<M>::preparation() noexcept {
+  const double start = now();
+  ++stats_.preparations;
+  const Status s = nlp_.linearise(options_.hessian, options_.hessian_regularisation, stats_);
+  stats_.preparation_time = elapsed_since(start);
+  return finish(s);
+}
+
+template <OcpModel M>
+Status RtiSolver<M>::feedback(const State& x0, Control& u0) noexcept {
+  const double start = now();
+  ++stats_.feedbacks;
+  auto& it = nlp_.iterate;
+  u0 = it.u[0];  // the safe control, unless a usable QP step arrives
+  Status s = all_finite(x0.data(), nx) ? Status::success : Status::nonfinite_input;
+  if (s == Status::success && !nlp_.state.prepared()) s = prepare_for_feedback(x0);
+  if (s == Status::success && !nlp_.model_defined_at(x0)) s = Status::numerical_failure;
+  if (s == Status::success) s = solve_feedback_qp(x0);
+  if (Nlp::usable(s, options_.accept_capped_qp)) {
+    it.point_along_step(nlp_.qp_solution, 1.0, it.x, it.u);
+    if (s != Status::success) it.clamp_controls_to_bounds();
+    it.x[0] = x0;
+    it.multipliers = nlp_.qp_solution;
+    nlp_.state.iterate_moved();  // the QP belongs to the previous iterate now
+    u0 = it.u[0];
+  }
+  stats_.feedback_time = elapsed_since(start);
+  return finish(s);
+}
+
+// The QP, again with the next safer Hessian while it fails (nlp/regularisation.hpp).
+template <OcpModel M>
+Status RtiSolver<M>::solve_feedback_qp(const State& x0) noexcept {
+  const auto solve = [&] { return nlp_.solve_qp(x0, options_.qp_max_iterations, options_.accept_capped_qp, stats_); };
+  Status s = solve();
+  while (!Nlp::usable(s, options_.accept_capped_qp) &&
+         nlp::weaken_hessian(nlp_, options_.hessian_regularisation, stats_))
+    s = solve();
+  return s;
+}
+
+template <OcpModel M>
+void RtiSolver<M>::shift() noexcept {
+  ++stats_.shifts;
+  nlp_.shift();
+}
+
+// feedback()'s preparation, with the iterate rebuilt after RtiOptions::reseat_after_failures
+// linearisations in a row failed at finite data.
+template <OcpModel M>
+Status RtiSolver<M>::prepare_for_feedback(const State& x0) noexcept {
+  const Status s = preparation();
+  if (s != Status::numerical_failure) return s;
+  const int failed = ++nlp_.state.failed_linearisations;
+  const int limit = options_.reseat_after_failures;
+  if (limit <= 0 || failed < limit || !nlp_.model_defined_at(x0)) return s;
+  // x0 at every node: each interval then starts where the model is defined (integrating the old
+  // plan's controls from x0 instead can leave the domain again, measured on the aircraft flying
+  // backwards).
+  ++stats_.iterate_resets;
+  nlp_.reseat(x0);
+  return preparation();
+}
+
+template <OcpModel M>
+Status RtiSolver<M>::finish(Status s) noexcept {
+  stats_.status = s;
+  if (s != Status::success) ++stats_.failures;
+  nlp_.state.finished(s);
+  return s;
+}
+
+}  // namespace ocpgen
