@@ -8,3 +8,6 @@ target_include_directories(integrator_stiffness_test PRIVATE ${CMAKE_CURRENT_SOU
 if(TARGET aircraft_solver)
   ocpgen_add_test(integrator_history_test SOURCES history_test.cpp LIBS aircraft_solver)
 endif()
+ocpgen_add_test(integrator_second_derivatives_test SOURCES second_derivatives_test.cpp LIBS ocpgen::runtime)
+target_include_directories(integrator_second_derivatives_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/ipopt/models
+                           ${PROJECT_SOURCE_DIR}/tests/support)

@@ -1,8 +1,8 @@
 // sqp() with the Lagrangian's Hessian (SqpOptions::hessian = exact, nlp/model_curvature.hpp) on the
 // speed-limit double integrator of speed_limit.hpp given quadratic drag, v' = u - c v^2: the
 // continuity multipliers then carry curvature that neither Gauss-Newton nor the path rows' term
-// has (d2(pi' Phi)/dv2 ~ -2 c dt pi_v), which the exact option adds by differencing the
-// integrator's sensitivities. Its SQP converges in fewer iterations than with the path rows'
+// has (d2(pi' Phi)/dv2 ~ -2 c dt pi_v), which the exact option adds (the integrator's second-order
+// adjoint, integrators/second_derivatives.hpp). Its SQP converges in fewer iterations than with the path rows'
 // curvature alone, to the same point, and that point is stationary for the penalised
 // single-shooting cost (finite differences through the runtime's own integrator).
 #include <gtest/gtest.h>

@@ -9,8 +9,10 @@
 #include <Eigen/Dense>
 #include <array>
 #include <ocpgen/model.hpp>
-#include <ocpgen_reference/collocation_hessian.hpp>
-#include <ocpgen_reference/rk4_hessian.hpp>
+#include <memory>
+#include <ocpgen/integrators/integrator.hpp>
+#include <ocpgen/integrators/second_derivatives.hpp>
+#include <ocpgen_reference/converged_integration.hpp>
 #include <ocpgen_reference/solution.hpp>
 #include <type_traits>
 #include <variant>
@@ -23,10 +25,9 @@ class ExactNodeHessian {
  public:
   static constexpr int nx = M::nx, nu = M::nu, nz = nx + nu, N = M::N;
   static constexpr int ny = M::ny, nyN = M::nyN, nh = M::nh, nhN = M::nhN;
-  using IntegratorHessian =
-      std::conditional_t<M::integrator == IntegratorKind::explicit_rk4, Rk4Hessian<M>, CollocationHessian<M>>;
-
-  explicit ExactNodeHessian(const Parameters<M>& params) : params_(params), integrator_(make_integrator()) {}
+  // One integrator per shooting interval, so each keeps its own warm start.
+  explicit ExactNodeHessian(const Parameters<M>& params)
+      : params_(params), integrators_(std::make_unique<Integrator<M>[]>(N)) {}
 
   // Node k < N at z = (x_k, u_k); block is nz x nz, column-major.
   bool stage(int k, const double* z, double obj_factor, const std::array<double, nh>& mu, const double* pi,
@@ -51,11 +52,7 @@ class ExactNodeHessian {
       H += Hh;
     }
     Eigen::Matrix<double, nz, nz> Hphi = Eigen::Matrix<double, nz, nz>::Zero();
-    bool finite = true;
-    if constexpr (M::integrator == IntegratorKind::explicit_rk4)
-      finite = integrator_.add(x, u, p, pi, Hphi);
-    else
-      finite = integrator_.add(k, x, u, p, pi, Hphi);
+    const bool finite = add_dynamics_hessian(k, x, u, p, pi, Hphi);
     H += Hphi;
     return finite && H.allFinite();
   }
@@ -84,11 +81,19 @@ class ExactNodeHessian {
   }
 
  private:
-  IntegratorHessian make_integrator() {
-    if constexpr (M::integrator == IntegratorKind::explicit_rk4)
-      return IntegratorHessian{};
-    else
-      return IntegratorHessian(N);
+  // The runtime's exact d2(pi' Phi)/dz2 (ocpgen/integrators/second_derivatives.hpp), a collocation
+  // map's at the stages the reference settles to (converged_integration.hpp).
+  bool add_dynamics_hessian(int k, const double* x, const double* u, const double* p, const double* pi,
+                            Eigen::Matrix<double, nz, nz>& H) {
+    if constexpr (M::integrator == IntegratorKind::explicit_rk4) {
+      return integrator_detail::add_erk4_hessian<M>(x, u, p, pi, H);
+    } else {
+      Integrator<M>& integrator = integrators_[k];
+      std::array<double, nx> x_next{};
+      if (integrate_converged<M>(integrator, x, u, p, x_next.data(), nullptr, nullptr) != Status::success)
+        return false;
+      return integrator_detail::add_collocation_hessian<M>(integrator.warm_start().K.data(), x, u, p, pi, H);
+    }
   }
 
   // d2/dz2 of 1/2 sum_i w_i r_i^2 = Jr' W Jr + d2(c' r)/dz2 with c = W r.
@@ -109,7 +114,7 @@ class ExactNodeHessian {
   }
 
   const Parameters<M>& params_;
-  IntegratorHessian integrator_;
+  std::unique_ptr<Integrator<M>[]> integrators_;
 };
 
 // ExactNodeHessian<M> where M has second derivatives, else nothing (names the type lazily, so

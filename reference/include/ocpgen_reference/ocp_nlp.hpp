@@ -13,6 +13,7 @@
 #include <memory>
 #include <ocpgen/integrators/integrator.hpp>
 #include <ocpgen/model.hpp>
+#include <ocpgen/nlp/evaluation.hpp>
 #include <ocpgen_reference/converged_integration.hpp>
 #include <ocpgen_reference/ipopt_session.hpp>
 #include <ocpgen_reference/lagrangian_hessian.hpp>
@@ -241,7 +242,8 @@ class OcpNlp final : public Ipopt::TNLP {
     }
   }
 
-  // Cost (model.hpp) and, if grad is given, its gradient J' W r plus the slack terms Z s + z.
+  // Cost (model.hpp; the least squares as the runtime's NLP evaluates them, nlp/evaluation.hpp; the
+  // slacks are variables here) and, if grad is given, its gradient J' W r plus Z s + z.
   double objective(const double* w, double* grad) const {
     double f = 0.0;
     std::array<double, ny> r{}, weights{};
@@ -268,8 +270,8 @@ class OcpNlp final : public Ipopt::TNLP {
   template <int rows, int cols>
   static double least_squares(const std::array<double, rows>& r, const std::array<double, rows>& weights,
                               const std::array<double, rows * cols>& jac, int first, double* grad) {
-    double f = 0.0;
-    for (int i = 0; i < rows; ++i) f += 0.5 * weights[i] * r[i] * r[i];
+    const double f = nlp::least_squares<rows>(Eigen::Map<const qp::Vec<rows>>(r.data()),
+                                              Eigen::Map<const qp::Vec<rows>>(weights.data()));
     if (grad != nullptr)
       for (int c = 0; c < cols; ++c)
         for (int i = 0; i < rows; ++i) grad[first + c] += jac[i + rows * c] * weights[i] * r[i];

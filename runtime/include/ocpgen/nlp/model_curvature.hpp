@@ -5,52 +5,13 @@
 // + pi_k' (Phi_k - x_{k+1})). The dynamics term is the one that matters on the aircraft's
 // obstacle case: the obstacle's L1 weight flows into the costates, and without the term the
 // Gauss-Newton iteration at Ipopt's optimum expands every step by 2.1 (docs/reference.md).
-#include <algorithm>
-#include <array>
-#include <cmath>
-#include <initializer_list>
-
 #include "ocpgen/integrators/all_finite.hpp"
 #include "ocpgen/integrators/integrator.hpp"
-#include "ocpgen/integrators/settled.hpp"
+#include "ocpgen/integrators/second_derivatives.hpp"
 #include "ocpgen/model.hpp"
 #include "ocpgen/qp/ocp_qp.hpp"
 
 namespace ocpgen::nlp {
-
-// H = d2(pi' Phi)/dz2 at z = (x, u), Phi the settled interval map, by central differences of its
-// sensitivities: column j is ([A B](z + h_j e_j) - [A B](z - h_j e_j))' pi / (2 h_j), symmetrised,
-// h_j = 6e-6 max(1, |z_j|) (the cube root of the machine epsilon: truncation h^2 against the
-// rounding of the differenced sensitivities, ~1e-13 / h). Each point is settled from a copy of
-// the interval's warm start, so the iterate's own is not moved. False if an integration fails.
-template <OcpModel M>
-bool dynamics_curvature(Integrator<M>& integrator, const typename Integrator<M>::WarmStart& warm, const double* x,
-                        const double* u, const double* p, const qp::Vec<M::nx>& pi,
-                        qp::Mat<M::nx + M::nu, M::nx + M::nu>& H) noexcept {
-  constexpr int nx = M::nx, nw = M::nx + M::nu;
-  std::array<double, nw> z{};
-  std::copy(x, x + nx, z.begin());
-  std::copy(u, u + M::nu, z.begin() + nx);
-  std::array<double, nx> x_next{};
-  qp::Mat<nx, nx> A;
-  qp::Mat<nx, M::nu> B;
-  H.setZero();
-  for (int j = 0; j < nw; ++j) {
-    const double h = 6e-6 * std::max(1.0, std::abs(z[j]));
-    for (const double side : {1.0, -1.0}) {
-      std::array<double, nw> zj = z;
-      zj[j] += side * h;
-      typename Integrator<M>::WarmStart w = warm;
-      if (integrate_settled<M>(integrator, w, zj.data(), zj.data() + nx, p, x_next.data()) != Status::success ||
-          integrator.integrate(w, zj.data(), zj.data() + nx, p, x_next.data(), A.data(), B.data()) != Status::success)
-        return false;
-      H.col(j).template head<nx>() += (side / (2.0 * h)) * (A.transpose() * pi);
-      H.col(j).template tail<M::nu>() += (side / (2.0 * h)) * (B.transpose() * pi);
-    }
-  }
-  H = 0.5 * (H + H.transpose()).eval();
-  return true;
-}
 
 // Adds both terms to the QP's node blocks at the iterate (x, u, p) with its costates. False if an
 // integration fails or a term is not finite (the blocks are then partly changed).
@@ -68,7 +29,11 @@ bool add_model_curvature(Qp& qp, const Sol& duals, Integrator<M>& integrator, co
       M::stage_weights(p[k].data(), w.data());
       c = (w.array() * r.array()).matrix();
       M::stage_residual_hessian(x[k].data(), u[k].data(), p[k].data(), c.data(), Hr.data());
-      if (!dynamics_curvature<M>(integrator, warm[k], x[k].data(), u[k].data(), p[k].data(), duals.pi[k], H))
+      // exact (integrators/second_derivatives.hpp), settled from a copy of the interval's warm
+      // start so that the iterate's own is not moved
+      typename Integrator<M>::WarmStart w = warm[k];
+      H.setZero();
+      if (!add_dynamics_hessian<M>(integrator, w, x[k].data(), u[k].data(), p[k].data(), duals.pi[k].data(), H))
         return false;
       H += Hr;
       if (!all_finite(H.data(), nw * nw)) return false;
