@@ -25,15 +25,40 @@ find_path(EIGEN3_INCLUDE_DIR Eigen/Core PATH_SUFFIXES eigen3 PATHS /usr/include 
 include(${OCPGEN_ROOT}/cmake/OcpgenSolver.cmake)
 ocpgen_solver_sources(aircraft ${OCPGEN_GENERATED_DIR}/aircraft firmware aircraft_sources)
 
-add_executable(aircraft_steps
-  aircraft_steps_main.cpp semihosting.cpp startup_mps2_an500.c no_heap.c ${aircraft_sources})
-set_target_properties(aircraft_steps PROPERTIES SUFFIX .elf)
-target_include_directories(aircraft_steps PRIVATE
-  ${CMAKE_CURRENT_SOURCE_DIR} ${OCPGEN_ROOT}/runtime/include ${OCPGEN_GENERATED_DIR}/aircraft)
-target_include_directories(aircraft_steps SYSTEM PRIVATE ${EIGEN3_INCLUDE_DIR})
-target_compile_definitions(aircraft_steps PRIVATE OCPGEN_AIRCRAFT_FIRMWARE)
-target_compile_options(aircraft_steps PRIVATE -Wall -Wextra -pedantic -Werror
-  -fstack-usage -fcallgraph-info=su)
-target_link_options(aircraft_steps PRIVATE
-  -T ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an500.ld -Wl,-Map=$<TARGET_FILE_DIR:aircraft_steps>/aircraft_steps.map)
-set_property(TARGET aircraft_steps APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an500.ld)
+# The aircraft solver once, for both images; its objects' stack usage and call graph are read
+# with each image's own (tests/firmware).
+add_library(aircraft_firmware STATIC ${aircraft_sources})
+target_include_directories(aircraft_firmware PUBLIC ${OCPGEN_ROOT}/runtime/include ${OCPGEN_GENERATED_DIR}/aircraft)
+target_include_directories(aircraft_firmware SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
+target_compile_definitions(aircraft_firmware PUBLIC OCPGEN_AIRCRAFT_FIRMWARE)
+
+set(warnings_and_stack -Wall -Wextra -pedantic -Werror -fstack-usage -fcallgraph-info=su)
+target_compile_options(aircraft_firmware PRIVATE ${warnings_and_stack})
+
+# mps2_an500_image(<target> <sources>...): an image of the board, its linker map beside it.
+function(mps2_an500_image target)
+  add_executable(${target} ${ARGN} semihosting.cpp startup_mps2_an500.c no_heap.c)
+  set_target_properties(${target} PROPERTIES SUFFIX .elf)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(${target} PRIVATE ${warnings_and_stack})
+  target_link_options(${target} PRIVATE
+    -T ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an500.ld -Wl,-Map=$<TARGET_FILE_DIR:${target}>/${target}.map)
+  set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an500.ld)
+endfunction()
+
+mps2_an500_image(aircraft_steps aircraft_steps_main.cpp)
+target_link_libraries(aircraft_steps PRIVATE aircraft_firmware)
+
+# Two solvers in one image through their C interfaces, when the host build hands over a second
+# generated solver (tests/firmware passes the cart-pole it generates at build time).
+set(OCPGEN_CARTPOLE_DIR "" CACHE PATH "Folder of the generated cart-pole solver (optional)")
+if(OCPGEN_CARTPOLE_DIR)
+  ocpgen_solver_sources(cartpole ${OCPGEN_CARTPOLE_DIR} firmware cartpole_sources)
+  add_library(cartpole_firmware STATIC ${cartpole_sources})
+  target_include_directories(cartpole_firmware PUBLIC ${OCPGEN_ROOT}/runtime/include ${OCPGEN_CARTPOLE_DIR})
+  target_include_directories(cartpole_firmware SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
+  target_compile_definitions(cartpole_firmware PUBLIC OCPGEN_CARTPOLE_FIRMWARE)
+  target_compile_options(cartpole_firmware PRIVATE ${warnings_and_stack})
+  mps2_an500_image(two_solvers two_solvers_main.c)
+  target_link_libraries(two_solvers PRIVATE aircraft_firmware cartpole_firmware)
+endif()

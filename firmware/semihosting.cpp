@@ -1,4 +1,5 @@
 #include "semihosting.hpp"
+#include "text_output.h"
 
 #include <cstring>
 
@@ -52,3 +53,7 @@ extern "C" void semihosting_exit(int success) {
   for (;;) {
   }
 }
+
+extern "C" void text_write(const char* text) { firmware::semihosting::write(text); }
+extern "C" void text_write_hex(double v) { firmware::semihosting::write_hex(v); }
+extern "C" void text_write_int(long v) { firmware::semihosting::write_int(v); }

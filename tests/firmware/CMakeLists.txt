@@ -22,6 +22,13 @@ endif()
 
 include(ExternalProject)
 set(image_dir ${CMAKE_CURRENT_BINARY_DIR}/image)
+# The cart-pole that tests/CMakeLists.txt generates at build time is the image's second solver.
+set(cartpole_args "")
+set(cartpole_depends "")
+if(TARGET ocpgen_test_cartpole)
+  set(cartpole_args -DOCPGEN_CARTPOLE_DIR=${PROJECT_BINARY_DIR}/tests/cartpole)
+  set(cartpole_depends DEPENDS ocpgen_test_cartpole)
+endif()
 get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 list(GET eigen_include 0 eigen_include)
 # No compiler launcher here: the stack check reads the compiler's -fcallgraph-info files, which
@@ -31,11 +38,12 @@ ExternalProject_Add(ocpgen_firmware_image
   BINARY_DIR ${image_dir}
   CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/firmware/arm-none-eabi.cmake
              -DCMAKE_BUILD_TYPE=Release -DEIGEN3_INCLUDE_DIR=${eigen_include}
-             -DOCPGEN_GENERATED_DIR=${OCPGEN_GENERATED_DIR}
+             -DOCPGEN_GENERATED_DIR=${OCPGEN_GENERATED_DIR} ${cartpole_args}
+  ${cartpole_depends}
   BUILD_ALWAYS ON
   INSTALL_COMMAND "")
 set(image ${image_dir}/aircraft_steps.elf)
-set(objects ${image_dir}/CMakeFiles/aircraft_steps.dir)
+set(objects ${image_dir}/CMakeFiles/aircraft_steps.dir ${image_dir}/CMakeFiles/aircraft_firmware.dir)
 
 # Same solver, same steps, host build (portable flags, as tests/generated).
 add_executable(firmware_host_steps host_steps.cpp)
@@ -46,7 +54,7 @@ ocpgen_warnings(firmware_host_steps)
 
 add_test(NAME firmware_image_has_no_heap_exceptions_or_rtti
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/image_symbols.py
-          --nm ${OCPGEN_ARM_NM} --readelf ${OCPGEN_ARM_READELF} --objects ${objects} ${image})
+          --nm ${OCPGEN_ARM_NM} --readelf ${OCPGEN_ARM_READELF} --objects ${image_dir}/CMakeFiles ${image})
 add_test(NAME firmware_qemu_controls_match_host
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_with_qemu.py
           --qemu ${OCPGEN_QEMU_ARM} --image ${image} --host $<TARGET_FILE:firmware_host_steps>
@@ -55,3 +63,22 @@ add_test(NAME firmware_default_path_stack_within_8k
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/worst_stack.py
           --limit 8192 ${objects})
 set_tests_properties(firmware_qemu_controls_match_host PROPERTIES TIMEOUT 300)
+
+# The aircraft and the cart-pole in one image through their C interfaces (firmware/two_solvers_main.c),
+# against the same C program on the host.
+if(TARGET ocpgen_test_cartpole AND TARGET aircraft_solver_firmware)
+  set(two_solvers ${image_dir}/two_solvers.elf)
+  add_executable(firmware_host_two_solvers ${PROJECT_SOURCE_DIR}/firmware/two_solvers_main.c host_text_output.c)
+  set_target_properties(firmware_host_two_solvers PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_include_directories(firmware_host_two_solvers PRIVATE ${PROJECT_SOURCE_DIR}/firmware)
+  target_link_libraries(firmware_host_two_solvers PRIVATE aircraft_solver_firmware ocpgen_test_cartpole)
+  target_compile_options(firmware_host_two_solvers PRIVATE -Wall -Wextra -pedantic -Werror)
+  add_test(NAME firmware_two_solvers_image_has_no_heap_exceptions_or_rtti
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/image_symbols.py
+            --nm ${OCPGEN_ARM_NM} --readelf ${OCPGEN_ARM_READELF} --objects ${image_dir}/CMakeFiles ${two_solvers})
+  add_test(NAME firmware_qemu_two_solvers_match_host
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_with_qemu.py
+            --qemu ${OCPGEN_QEMU_ARM} --image ${two_solvers} --host $<TARGET_FILE:firmware_host_two_solvers>
+            --size ${OCPGEN_ARM_SIZE})
+  set_tests_properties(firmware_qemu_two_solvers_match_host PROPERTIES TIMEOUT 300)
+endif()

@@ -13,7 +13,9 @@ the image; a user's clock must fit that budget). Library functions without a .ci
 count 0 and are listed.
 
 usage: worst_stack.py [--limit BYTES] [--entry reset_handler] [--exclude REGEX]
-                      [--indirect-budget BYTES] DIR_WITH_CI_FILES
+                      [--indirect-budget BYTES] DIR_WITH_CI_FILES...
+
+The folders (searched recursively) hold one image's objects: its own and its libraries'.
 """
 import argparse
 import pathlib
@@ -28,11 +30,11 @@ def strip(title):
     return title.split(":", 1)[1] if ":" in title and not title.startswith("_Z") else title
 
 
-def read_graph(folder):
+def read_graph(folders):
     frames, labels, calls, dynamic = {}, {}, {}, []
     node = re.compile(r'^node: \{ title: "([^"]*)" label: "([^"]*)"')
     edge = re.compile(r'^edge: \{ sourcename: "([^"]*)" targetname: "([^"]*)"')
-    for ci in sorted(pathlib.Path(folder).rglob("*.ci")):
+    for ci in sorted(ci for folder in folders for ci in pathlib.Path(folder).rglob("*.ci")):
         for line in ci.read_text().splitlines():
             if m := node.match(line):
                 name, label = strip(m.group(1)), m.group(2)
@@ -86,11 +88,11 @@ def main():
     ap.add_argument("--entry", default="reset_handler")
     ap.add_argument("--indirect-budget", type=int, default=0)
     ap.add_argument("--exclude", default=DEFAULT_EXCLUDE)
-    ap.add_argument("folder")
+    ap.add_argument("folders", nargs="+")
     a = ap.parse_args()
-    frames, labels, calls, dynamic = read_graph(a.folder)
+    frames, labels, calls, dynamic = read_graph(a.folders)
     if a.entry not in frames:
-        print(f"no frame for {a.entry} in {a.folder}")
+        print(f"no frame for {a.entry} in {' '.join(a.folders)}")
         return 1
     all_depth, all_path, _ = worst_path(a.entry, frames, labels, calls, None, a.indirect_budget)
     report("worst case over every call from " + a.entry, all_depth, all_path, frames, labels)

@@ -44,6 +44,7 @@ if(TARGET aircraft_solver_firmware AND TARGET ocpgen_test_cartpole)
   set_target_properties(generated_c_api_test PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
                                                          LINKER_LANGUAGE CXX)
   target_compile_options(generated_c_api_test PRIVATE -Wall -Wextra -pedantic -Werror)
+  target_include_directories(generated_c_api_test PRIVATE ${PROJECT_SOURCE_DIR}/firmware)  # aircraft_trim.h
   target_link_libraries(generated_c_api_test PRIVATE aircraft_solver_firmware ocpgen_test_cartpole m)
   add_test(NAME GeneratedCApi.TwoSolversFlyFromC COMMAND generated_c_api_test)
 endif()

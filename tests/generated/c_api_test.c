@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "aircraft_c_api.h"
+#include "aircraft_trim.h"
 #include "cartpole_c_api.h"
 
 static _Alignas(AIRCRAFT_SOLVER_ALIGN) unsigned char aircraft_memory[AIRCRAFT_SOLVER_SIZE];
@@ -21,18 +22,9 @@ static int failures = 0;
     }                                                                        \
   } while (0)
 
-/* The wings-level trim at 50 m/s of models/aircraft.ocp (x_trim50): along +x, pitched by alpha. */
-static void trim_state(double x[AIRCRAFT_NX], double position) {
-  const double c = 0.9950479857569795, s = 0.099395704338658;
-  const double trim[AIRCRAFT_NX] = {0, 0, 0, 50, 0, 0, c, 0, s, 0, 1, 0, -s, 0, c,
-                                    0, 0, 0, 0, 4.599288548712755, 0, 0.19305929501355623};
-  memcpy(x, trim, sizeof trim);
-  x[0] = position;
-}
-
 static void fly_aircraft(void) {
-  const double dt = 0.5, speed = 50.0;
-  const double u_trim[AIRCRAFT_NU] = {0, 0, 0, 0.19305929501355623};
+  const double dt = 0.5, speed = AIRCRAFT_TRIM_SPEED;
+  const double u_trim[AIRCRAFT_NU] = {0, 0, 0, AIRCRAFT_TRIM_THRUST};
   const double rates[3] = {10.0, 10.0, 10.0};
   double x[AIRCRAFT_NX], reference[AIRCRAFT_NX], u[AIRCRAFT_NU];
   aircraft_solver* solver = aircraft_solver_init(aircraft_memory);
@@ -40,13 +32,13 @@ static void fly_aircraft(void) {
   CHECK(aircraft_solver_init(aircraft_memory + 1) == NULL); /* misaligned */
   CHECK(aircraft_solver_size() <= AIRCRAFT_SOLVER_SIZE);
   if (solver == NULL) return;
-  trim_state(x, 0.0);
+  aircraft_trim_state(x, 0.0);
   aircraft_solver_initialize(solver, x, u_trim);
   aircraft_solver_set_du_max_all(solver, rates);
   CHECK(aircraft_solver_set_Qbeta(solver, AIRCRAFT_N + 1, 1.0) == -1); /* node out of range */
   for (int step = 0; step < 20; ++step) {
     for (int k = 0; k <= AIRCRAFT_N; ++k) {
-      trim_state(reference, speed * dt * (step + k));
+      aircraft_trim_state(reference, speed * dt * (step + k));
       CHECK(aircraft_solver_set_x_ref(solver, k, reference) == 0);
     }
     const int prepared = aircraft_solver_preparation(solver);
