@@ -23,6 +23,7 @@ add_library(ocpgen_symbolic STATIC
   ${CMAKE_CURRENT_LIST_DIR}/emit/template_renderer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/emit/names.cpp
   ${CMAKE_CURRENT_LIST_DIR}/emit/model_emitter.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/emit/model_types.cpp
   ${OCPGEN_EMBEDDED_TEMPLATES})
 target_include_directories(ocpgen_symbolic PUBLIC ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(ocpgen_symbolic PUBLIC fmt::fmt kainjow_mustache)

@@ -2337,6 +2337,126 @@ void Model::stage_residual(const double* x, const double* u, const double* p, do
 }
 
 
+// the value of stage_residual without the Jacobians: r, ny
+void Model::stage_residual_value(const double* x, const double* u, const double* p, double* r) noexcept {
+  const double t0 = (x[6] * x[6]);
+  const double t1 = (x[7] * x[7]);
+  const double t2 = (x[8] * x[8]);
+  const double t3 = (t0 + t1);
+  const double t4 = (t2 + t3);
+  const double t5 = std::sqrt(t4);
+  const double t_b1_0 = (x[6] / t5);
+  const double t_b1_1 = (x[7] / t5);
+  const double t_b1_2 = (x[8] / t5);
+  const double t9 = (x[9] * t_b1_0);
+  const double t10 = (x[10] * t_b1_1);
+  const double t11 = (x[11] * t_b1_2);
+  const double t12 = (t9 + t10);
+  const double t13 = (t11 + t12);
+  const double t14 = (t_b1_0 * t13);
+  const double t15 = (t_b1_1 * t13);
+  const double t16 = (t_b1_2 * t13);
+  const double t17 = (x[9] - t14);
+  const double t18 = (x[10] - t15);
+  const double t19 = (x[11] - t16);
+  const double t20 = (t17 * t17);
+  const double t21 = (t18 * t18);
+  const double t22 = (t19 * t19);
+  const double t23 = (t20 + t21);
+  const double t24 = (t22 + t23);
+  const double t25 = std::sqrt(t24);
+  const double t_b2_0 = (t17 / t25);
+  const double t_b2_1 = (t18 / t25);
+  const double t_b2_2 = (t19 / t25);
+  const double t29 = (t_b1_2 * t_b2_1);
+  const double t30 = (t_b1_1 * t_b2_2);
+  const double t_b3_0 = (t30 - t29);
+  const double t32 = (t_b1_0 * t_b2_2);
+  const double t33 = (t_b1_2 * t_b2_0);
+  const double t_b3_1 = (t33 - t32);
+  const double t35 = (t_b1_1 * t_b2_0);
+  const double t36 = (t_b1_0 * t_b2_1);
+  const double t_b3_2 = (t36 - t35);
+  const double t_V_0 = (x[3] - p[113]);
+  const double t_V_1 = (x[4] - p[114]);
+  const double t_V_2 = (x[5] - p[115]);
+  const double t41 = (t_b1_0 * t_V_0);
+  const double t42 = (t_b1_1 * t_V_1);
+  const double t43 = (t41 + t42);
+  const double t44 = (t_b1_2 * t_V_2);
+  const double t_VE_0 = (t43 + t44);
+  const double t46 = (t_b2_0 * t_V_0);
+  const double t47 = (t_b2_1 * t_V_1);
+  const double t48 = (t46 + t47);
+  const double t49 = (t_b2_2 * t_V_2);
+  const double t_VE_1 = (t48 + t49);
+  const double t51 = (t_b3_0 * t_V_0);
+  const double t52 = (t_b3_1 * t_V_1);
+  const double t53 = (t51 + t52);
+  const double t54 = (t_b3_2 * t_V_2);
+  const double t_VE_2 = (t53 + t54);
+  const double t56 = (t_VE_2 * t_VE_2);
+  const double t57 = (t_VE_0 * t_VE_0);
+  const double t58 = (t56 + t57);
+  const double t59 = std::sqrt(t58);
+  const double t_beta = (t_VE_1 / t59);
+  const double t61 = (x[0] - p[0]);
+  const double t62 = (x[1] - p[1]);
+  const double t63 = (x[2] - p[2]);
+  const double t64 = (x[3] - p[3]);
+  const double t65 = (x[4] - p[4]);
+  const double t66 = (x[5] - p[5]);
+  const double t67 = (x[6] - p[6]);
+  const double t68 = (x[7] - p[7]);
+  const double t69 = (x[8] - p[8]);
+  const double t70 = (x[9] - p[9]);
+  const double t71 = (x[10] - p[10]);
+  const double t72 = (x[11] - p[11]);
+  const double t73 = (x[12] - p[12]);
+  const double t74 = (x[13] - p[13]);
+  const double t75 = (x[14] - p[14]);
+  const double t76 = (x[15] - p[15]);
+  const double t77 = (x[16] - p[16]);
+  const double t78 = (x[17] - p[17]);
+  const double t79 = (x[18] - p[18]);
+  const double t80 = (x[19] - p[19]);
+  const double t81 = (x[20] - p[20]);
+  const double t82 = (x[21] - p[21]);
+  const double t83 = (u[0] - p[22]);
+  const double t84 = (u[1] - p[23]);
+  const double t85 = (u[2] - p[24]);
+  const double t86 = (u[3] - p[25]);
+  // r, ny
+  r[0] = t61;
+  r[1] = t62;
+  r[2] = t63;
+  r[3] = t64;
+  r[4] = t65;
+  r[5] = t66;
+  r[6] = t67;
+  r[7] = t68;
+  r[8] = t69;
+  r[9] = t70;
+  r[10] = t71;
+  r[11] = t72;
+  r[12] = t73;
+  r[13] = t74;
+  r[14] = t75;
+  r[15] = t76;
+  r[16] = t77;
+  r[17] = t78;
+  r[18] = t79;
+  r[19] = t80;
+  r[20] = t81;
+  r[21] = t82;
+  r[22] = t83;
+  r[23] = t84;
+  r[24] = t85;
+  r[25] = t86;
+  r[26] = t_beta;
+}
+
+
 // stage weights w(p)
 void Model::stage_weights(const double* p, double* w) noexcept {
   const double t0 = (p[26] * 0.5);
@@ -2929,6 +3049,56 @@ void Model::terminal_residual(const double* x, const double* p, double* r, doubl
   Jx[481] = 0.0;
   Jx[482] = 0.0;
   Jx[483] = 1.0;
+}
+
+
+// the value of terminal_residual without the Jacobians: rN, nyN
+void Model::terminal_residual_value(const double* x, const double* p, double* r) noexcept {
+  const double t0 = (x[0] - p[0]);
+  const double t1 = (x[1] - p[1]);
+  const double t2 = (x[2] - p[2]);
+  const double t3 = (x[3] - p[3]);
+  const double t4 = (x[4] - p[4]);
+  const double t5 = (x[5] - p[5]);
+  const double t6 = (x[6] - p[6]);
+  const double t7 = (x[7] - p[7]);
+  const double t8 = (x[8] - p[8]);
+  const double t9 = (x[9] - p[9]);
+  const double t10 = (x[10] - p[10]);
+  const double t11 = (x[11] - p[11]);
+  const double t12 = (x[12] - p[12]);
+  const double t13 = (x[13] - p[13]);
+  const double t14 = (x[14] - p[14]);
+  const double t15 = (x[15] - p[15]);
+  const double t16 = (x[16] - p[16]);
+  const double t17 = (x[17] - p[17]);
+  const double t18 = (x[18] - p[18]);
+  const double t19 = (x[19] - p[19]);
+  const double t20 = (x[20] - p[20]);
+  const double t21 = (x[21] - p[21]);
+  // rN, nyN
+  r[0] = t0;
+  r[1] = t1;
+  r[2] = t2;
+  r[3] = t3;
+  r[4] = t4;
+  r[5] = t5;
+  r[6] = t6;
+  r[7] = t7;
+  r[8] = t8;
+  r[9] = t9;
+  r[10] = t10;
+  r[11] = t11;
+  r[12] = t12;
+  r[13] = t13;
+  r[14] = t14;
+  r[15] = t15;
+  r[16] = t16;
+  r[17] = t17;
+  r[18] = t18;
+  r[19] = t19;
+  r[20] = t20;
+  r[21] = t21;
 }
 
 
@@ -4140,6 +4310,184 @@ void Model::stage_constraint(const double* x, const double* u, const double* p, 
 }
 
 
+// the value of stage_constraint without the Jacobians: h, nh
+void Model::stage_constraint_value(const double* x, const double* u, const double* p, double* h) noexcept {
+  const double t0 = (x[6] * x[6]);
+  const double t1 = (x[7] * x[7]);
+  const double t2 = (x[8] * x[8]);
+  const double t3 = (t0 + t1);
+  const double t4 = (t2 + t3);
+  const double t5 = std::sqrt(t4);
+  const double t_b1_0 = (x[6] / t5);
+  const double t_b1_1 = (x[7] / t5);
+  const double t_b1_2 = (x[8] / t5);
+  const double t9 = (x[9] * t_b1_0);
+  const double t10 = (x[10] * t_b1_1);
+  const double t11 = (x[11] * t_b1_2);
+  const double t12 = (t9 + t10);
+  const double t13 = (t11 + t12);
+  const double t14 = (t_b1_0 * t13);
+  const double t15 = (t_b1_1 * t13);
+  const double t16 = (t_b1_2 * t13);
+  const double t17 = (x[9] - t14);
+  const double t18 = (x[10] - t15);
+  const double t19 = (x[11] - t16);
+  const double t20 = (t17 * t17);
+  const double t21 = (t18 * t18);
+  const double t22 = (t19 * t19);
+  const double t23 = (t20 + t21);
+  const double t24 = (t22 + t23);
+  const double t25 = std::sqrt(t24);
+  const double t_b2_0 = (t17 / t25);
+  const double t_b2_1 = (t18 / t25);
+  const double t_b2_2 = (t19 / t25);
+  const double t29 = (t_b1_2 * t_b2_1);
+  const double t30 = (t_b1_1 * t_b2_2);
+  const double t_b3_0 = (t30 - t29);
+  const double t32 = (t_b1_0 * t_b2_2);
+  const double t33 = (t_b1_2 * t_b2_0);
+  const double t_b3_1 = (t33 - t32);
+  const double t35 = (t_b1_1 * t_b2_0);
+  const double t36 = (t_b1_0 * t_b2_1);
+  const double t_b3_2 = (t36 - t35);
+  const double t_V_0 = (x[3] - p[113]);
+  const double t_V_1 = (x[4] - p[114]);
+  const double t_V_2 = (x[5] - p[115]);
+  const double t41 = (t_V_0 * t_V_0);
+  const double t42 = (t_V_1 * t_V_1);
+  const double t43 = (t_V_2 * t_V_2);
+  const double t44 = (t41 + t42);
+  const double t45 = (t43 + t44);
+  const double t_Vn = std::sqrt(t45);
+  const double t47 = (t_b1_0 * t_V_0);
+  const double t48 = (t_b1_1 * t_V_1);
+  const double t49 = (t47 + t48);
+  const double t50 = (t_b1_2 * t_V_2);
+  const double t_VE_0 = (t49 + t50);
+  const double t52 = (t_b2_0 * t_V_0);
+  const double t53 = (t_b2_1 * t_V_1);
+  const double t54 = (t52 + t53);
+  const double t55 = (t_b2_2 * t_V_2);
+  const double t_VE_1 = (t54 + t55);
+  const double t57 = (t_b3_0 * t_V_0);
+  const double t58 = (t_b3_1 * t_V_1);
+  const double t59 = (t57 + t58);
+  const double t60 = (t_b3_2 * t_V_2);
+  const double t_VE_2 = (t59 + t60);
+  const double t62 = (-t_VE_2);
+  const double t_alpha = (t62 / t_VE_0);
+  const double t64 = (t_VE_2 * t_VE_2);
+  const double t65 = (t_VE_0 * t_VE_0);
+  const double t66 = (t64 + t65);
+  const double t67 = std::sqrt(t66);
+  const double t_beta = (t_VE_1 / t67);
+  const double t_CL = (3.8199999999999998 * t_alpha);
+  const double t70 = (t_beta * t_beta);
+  const double t71 = (0.10000000000000001 * t70);
+  const double t72 = (t_alpha * t_alpha);
+  const double t73 = (0.25 * t72);
+  const double t74 = (0.01 + t73);
+  const double t_CD = (t71 + t74);
+  const double t76 = (t_b2_1 * t_V_2);
+  const double t77 = (t_b2_2 * t_V_1);
+  const double t78 = (t77 - t76);
+  const double t79 = (t_b2_2 * t_V_0);
+  const double t80 = (t_b2_0 * t_V_2);
+  const double t81 = (t80 - t79);
+  const double t82 = (t_b2_0 * t_V_1);
+  const double t83 = (t_b2_1 * t_V_0);
+  const double t84 = (t83 - t82);
+  const double t85 = (t_CL * 61.5);
+  const double t86 = (t_Vn * t85);
+  const double t_F_L_0 = (t78 * t86);
+  const double t_F_L_1 = (t81 * t86);
+  const double t_F_L_2 = (t84 * t86);
+  const double t90 = (t_CD * (-61.5));
+  const double t91 = (t_Vn * t90);
+  const double t_F_D_0 = (t_V_0 * t91);
+  const double t_F_D_1 = (t_V_1 * t91);
+  const double t_F_D_2 = (t_V_2 * t91);
+  const double t95 = (x[21] * 10000.0);
+  const double t_F_T_0 = (t_b1_0 * t95);
+  const double t_F_T_1 = (t_b1_1 * t95);
+  const double t_F_T_2 = (t_b1_2 * t95);
+  const double t99 = (t_F_L_0 + t_F_D_0);
+  const double t100 = (t_F_L_1 + t_F_D_1);
+  const double t101 = (t_F_L_2 + t_F_D_2);
+  const double t_F_0 = (t_F_T_0 + t99);
+  const double t_F_1 = (t_F_T_1 + t100);
+  const double t_F_2 = (t_F_T_2 + t101);
+  const double t105 = (x[15] * (-4.0));
+  const double t106 = (x[18] * 0.10000000000000001);
+  const double t107 = (t105 + t106);
+  const double t_CR = (x[17] + t107);
+  const double t109 = (t45 * 61.5);
+  const double t_T_0 = (t_CR * t109);
+  const double t111 = (t_b3_0 * t_F_0);
+  const double t112 = (t_b3_1 * t_F_1);
+  const double t113 = (t_b3_2 * t_F_2);
+  const double t114 = (t111 + t112);
+  const double t_F3 = (t113 + t114);
+  const double t116 = (u[3] - x[21]);
+  const double t117 = (t116 / 1.5);
+  const double t118 = (t_CL / 1.2000000000000002);
+  const double t119 = (-t_CL);
+  const double t120 = (t119 / 0.16000000000000003);
+  const double t121 = (t_Vn / 59.849999999999994);
+  const double t122 = (t_F3 / 149400.0);
+  const double t123 = (-t_F3);
+  const double t124 = (t123 / 149400.0);
+  const double t125 = (t_T_0 / 69720.0);
+  const double t126 = (-t_T_0);
+  const double t127 = (t126 / 69720.0);
+  const double t128 = (x[0] - p[98]);
+  const double t129 = (x[1] - p[99]);
+  const double t130 = (x[2] - p[100]);
+  const double t131 = (p[107] * 1.05);
+  const double t132 = (t131 * t131);
+  const double t133 = (t128 * t128);
+  const double t134 = (t129 * t129);
+  const double t135 = (t130 * t130);
+  const double t136 = (t133 + t134);
+  const double t137 = (t135 + t136);
+  const double t138 = (t137 / t132);
+  const double t139 = (x[0] - p[101]);
+  const double t140 = (x[1] - p[102]);
+  const double t141 = (x[2] - p[103]);
+  const double t142 = (p[108] * 1.05);
+  const double t143 = (t142 * t142);
+  const double t144 = (t139 * t139);
+  const double t145 = (t140 * t140);
+  const double t146 = (t141 * t141);
+  const double t147 = (t144 + t145);
+  const double t148 = (t146 + t147);
+  const double t149 = (t148 / t143);
+  const double t150 = (x[0] - p[104]);
+  const double t151 = (x[1] - p[105]);
+  const double t152 = (x[2] - p[106]);
+  const double t153 = (p[109] * 1.05);
+  const double t154 = (t153 * t153);
+  const double t155 = (t150 * t150);
+  const double t156 = (t151 * t151);
+  const double t157 = (t152 * t152);
+  const double t158 = (t155 + t156);
+  const double t159 = (t157 + t158);
+  const double t160 = (t159 / t154);
+  // h, nh
+  h[0] = t117;
+  h[1] = t118;
+  h[2] = t120;
+  h[3] = t121;
+  h[4] = t122;
+  h[5] = t124;
+  h[6] = t125;
+  h[7] = t127;
+  h[8] = t138;
+  h[9] = t149;
+  h[10] = t160;
+}
+
+
 // bounds lh(p) <= h <= uh(p)
 void Model::stage_constraint_bounds(const double* p, double* lh, double* uh) noexcept {
   const double t0 = (p[110] != 0.0 ? 1.0 : (-std::numeric_limits<double>::infinity()));
@@ -4174,6 +4522,12 @@ void Model::stage_constraint_bounds(const double* p, double* lh, double* uh) noe
 void Model::terminal_constraint([[maybe_unused]] const double* x, [[maybe_unused]] const double* p, [[maybe_unused]] double* h, [[maybe_unused]] double* Jx) noexcept {
   // hN, nhN
   // dh/dx, 0 x 22, column-major
+}
+
+
+// the value of terminal_constraint without the Jacobians: hN, nhN
+void Model::terminal_constraint_value([[maybe_unused]] const double* x, [[maybe_unused]] const double* p, [[maybe_unused]] double* h) noexcept {
+  // hN, nhN
 }
 
 

@@ -45,6 +45,24 @@ struct Model {
   // ode_jacobian_u: 22 x 4, 4 structural nonzeros, compressed columns
   static constexpr std::array<int, 5> ode_jacobian_u_col_start = {0, 1, 2, 3, 4};
   static constexpr std::array<int, 4> ode_jacobian_u_row = {18, 19, 20, 21};
+  // stage_residual_jacobian_x: 27 x 22, 31 structural nonzeros, compressed columns
+  static constexpr std::array<int, 23> stage_residual_jacobian_x_col_start = {0, 1, 2, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31};
+  static constexpr std::array<int, 31> stage_residual_jacobian_x_row = {0, 1, 2, 3, 26, 4, 26, 5, 26, 6, 26, 7, 26, 8, 26, 9, 26, 10, 26, 11, 26, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21};
+  // stage_residual_jacobian_u: 27 x 4, 4 structural nonzeros, compressed columns
+  static constexpr std::array<int, 5> stage_residual_jacobian_u_col_start = {0, 1, 2, 3, 4};
+  static constexpr std::array<int, 4> stage_residual_jacobian_u_row = {22, 23, 24, 25};
+  // terminal_residual_jacobian_x: 22 x 22, 22 structural nonzeros, compressed columns
+  static constexpr std::array<int, 23> terminal_residual_jacobian_x_col_start = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22};
+  static constexpr std::array<int, 22> terminal_residual_jacobian_x_row = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21};
+  // stage_constraint_jacobian_x: 11 x 22, 63 structural nonzeros, compressed columns
+  static constexpr std::array<int, 23> stage_constraint_jacobian_x_col_start = {0, 3, 6, 9, 16, 23, 30, 34, 38, 42, 46, 50, 54, 54, 54, 54, 56, 56, 58, 60, 60, 60, 63};
+  static constexpr std::array<int, 63> stage_constraint_jacobian_x_row = {8, 9, 10, 8, 9, 10, 8, 9, 10, 1, 2, 3, 4, 5, 6, 7, 1, 2, 3, 4, 5, 6, 7, 1, 2, 3, 4, 5, 6, 7, 1, 2, 4, 5, 1, 2, 4, 5, 1, 2, 4, 5, 1, 2, 4, 5, 1, 2, 4, 5, 1, 2, 4, 5, 6, 7, 6, 7, 6, 7, 0, 4, 5};
+  // stage_constraint_jacobian_u: 11 x 4, 1 structural nonzeros, compressed columns
+  static constexpr std::array<int, 5> stage_constraint_jacobian_u_col_start = {0, 0, 0, 0, 1};
+  static constexpr std::array<int, 1> stage_constraint_jacobian_u_row = {0};
+  // terminal_constraint_jacobian_x: 0 x 22, 0 structural nonzeros, compressed columns
+  static constexpr std::array<int, 23> terminal_constraint_jacobian_x_col_start = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  static constexpr std::array<int, 0> terminal_constraint_jacobian_x_row = {};
 
   // f(x, u, p) = dx/dt
   static void ode(const double* x, const double* u, const double* p, double* f) noexcept;
@@ -55,11 +73,17 @@ struct Model {
   // stage least-squares residual and its Jacobians
   static void stage_residual(const double* x, const double* u, const double* p, double* r, double* Jx, double* Ju) noexcept;
 
+  // the value of stage_residual without the Jacobians: r, ny
+  static void stage_residual_value(const double* x, const double* u, const double* p, double* r) noexcept;
+
   // stage weights w(p)
   static void stage_weights(const double* p, double* w) noexcept;
 
   // terminal residual and its Jacobian
   static void terminal_residual(const double* x, const double* p, double* r, double* Jx) noexcept;
+
+  // the value of terminal_residual without the Jacobians: rN, nyN
+  static void terminal_residual_value(const double* x, const double* p, double* r) noexcept;
 
   // terminal weights wN(p)
   static void terminal_weights(const double* p, double* w) noexcept;
@@ -67,11 +91,17 @@ struct Model {
   // stage path constraints and their Jacobians
   static void stage_constraint(const double* x, const double* u, const double* p, double* h, double* Jx, double* Ju) noexcept;
 
+  // the value of stage_constraint without the Jacobians: h, nh
+  static void stage_constraint_value(const double* x, const double* u, const double* p, double* h) noexcept;
+
   // bounds lh(p) <= h <= uh(p)
   static void stage_constraint_bounds(const double* p, double* lh, double* uh) noexcept;
 
   // terminal path constraints and their Jacobian
   static void terminal_constraint(const double* x, const double* p, double* h, double* Jx) noexcept;
+
+  // the value of terminal_constraint without the Jacobians: hN, nhN
+  static void terminal_constraint_value(const double* x, const double* p, double* h) noexcept;
 
   // bounds of the terminal constraints
   static void terminal_constraint_bounds(const double* p, double* lh, double* uh) noexcept;
@@ -113,6 +143,96 @@ struct Model {
   static void terminal_constraint_hessian(const double* x, const double* p, const double* c, double* H) noexcept;
 
 #endif
+};
+
+// Each soft constraint's slack index (its position in idxsh and in the slack weights), and for a
+// constraint of several rows (a vector, or one in a loop) the number of its rows.
+struct SoftRowIndex {
+  static constexpr int CL_max = 0;
+  static constexpr int CL_min = 1;
+  static constexpr int V_max = 2;
+  static constexpr int F3_max = 3;
+  static constexpr int F3_min = 4;
+  static constexpr int TR_max = 5;
+  static constexpr int TR_min = 6;
+  static constexpr int obstacle = 7;
+  static constexpr int obstacle_count = 3;
+};
+struct TerminalSoftRowIndex {
+};
+
+// One node's parameter vector by name: a scalar as double, a vector or matrix as its entries
+// (column-major, as the solver's setters take them); <name>_offset and <name>_size place each
+// in the vector of Model::np entries.
+struct NodeData {
+  std::array<double, 22> x_ref{};  // vector of 22; state reference
+  std::array<double, 4> u_ref{};  // vector of 4; control reference
+  std::array<double, 22> Q{};  // vector of 22; state weights (times dt in the stage cost)
+  std::array<double, 4> R{};  // vector of 4; control weights (times dt)
+  std::array<double, 22> Q_N{};  // vector of 22; terminal state weights
+  double Qbeta{};  // scalar; sideslip weight (times dt)
+  std::array<double, 7> W_env_l1{};  // vector of 7; envelope slack weights, L1
+  std::array<double, 7> W_env_l2{};  // vector of 7; envelope slack weights, L2
+  std::array<double, 3> W_obs_l1{};  // vector of 3; obstacle slack weights, L1 (100 flies through ball 1: docs/rti.md)
+  std::array<double, 3> W_obs_l2{};  // vector of 3; obstacle slack weights, L2
+  std::array<double, 3> du_max{};  // vector of 3; deg/s, surface rate bounds (shrunk by an actuator failure)
+  std::array<double, 9> obstacle_center{};  // 3 x 3 matrix, column-major; m, column j is obstacle j, in E
+  std::array<double, 3> obstacle_radius{};  // vector of 3; m
+  std::array<double, 3> obstacle_active{};  // vector of 3; 1 = active, 0 = ignored
+  std::array<double, 3> wind{};  // vector of 3; m/s, wind in E
+
+  static constexpr int x_ref_offset = 0, x_ref_size = 22;
+  static constexpr int u_ref_offset = 22, u_ref_size = 4;
+  static constexpr int Q_offset = 26, Q_size = 22;
+  static constexpr int R_offset = 48, R_size = 4;
+  static constexpr int Q_N_offset = 52, Q_N_size = 22;
+  static constexpr int Qbeta_offset = 74, Qbeta_size = 1;
+  static constexpr int W_env_l1_offset = 75, W_env_l1_size = 7;
+  static constexpr int W_env_l2_offset = 82, W_env_l2_size = 7;
+  static constexpr int W_obs_l1_offset = 89, W_obs_l1_size = 3;
+  static constexpr int W_obs_l2_offset = 92, W_obs_l2_size = 3;
+  static constexpr int du_max_offset = 95, du_max_size = 3;
+  static constexpr int obstacle_center_offset = 98, obstacle_center_size = 9;
+  static constexpr int obstacle_radius_offset = 107, obstacle_radius_size = 3;
+  static constexpr int obstacle_active_offset = 110, obstacle_active_size = 3;
+  static constexpr int wind_offset = 113, wind_size = 3;
+
+  constexpr void to_parameters([[maybe_unused]] std::array<double, Model::np>& parameters) const noexcept {
+    for (int i = 0; i < x_ref_size; ++i) parameters[x_ref_offset + i] = this->x_ref[i];
+    for (int i = 0; i < u_ref_size; ++i) parameters[u_ref_offset + i] = this->u_ref[i];
+    for (int i = 0; i < Q_size; ++i) parameters[Q_offset + i] = this->Q[i];
+    for (int i = 0; i < R_size; ++i) parameters[R_offset + i] = this->R[i];
+    for (int i = 0; i < Q_N_size; ++i) parameters[Q_N_offset + i] = this->Q_N[i];
+    parameters[Qbeta_offset] = this->Qbeta;
+    for (int i = 0; i < W_env_l1_size; ++i) parameters[W_env_l1_offset + i] = this->W_env_l1[i];
+    for (int i = 0; i < W_env_l2_size; ++i) parameters[W_env_l2_offset + i] = this->W_env_l2[i];
+    for (int i = 0; i < W_obs_l1_size; ++i) parameters[W_obs_l1_offset + i] = this->W_obs_l1[i];
+    for (int i = 0; i < W_obs_l2_size; ++i) parameters[W_obs_l2_offset + i] = this->W_obs_l2[i];
+    for (int i = 0; i < du_max_size; ++i) parameters[du_max_offset + i] = this->du_max[i];
+    for (int i = 0; i < obstacle_center_size; ++i) parameters[obstacle_center_offset + i] = this->obstacle_center[i];
+    for (int i = 0; i < obstacle_radius_size; ++i) parameters[obstacle_radius_offset + i] = this->obstacle_radius[i];
+    for (int i = 0; i < obstacle_active_size; ++i) parameters[obstacle_active_offset + i] = this->obstacle_active[i];
+    for (int i = 0; i < wind_size; ++i) parameters[wind_offset + i] = this->wind[i];
+  }
+  static constexpr NodeData from_parameters([[maybe_unused]] const std::array<double, Model::np>& parameters) noexcept {
+    NodeData data;
+    for (int i = 0; i < x_ref_size; ++i) data.x_ref[i] = parameters[x_ref_offset + i];
+    for (int i = 0; i < u_ref_size; ++i) data.u_ref[i] = parameters[u_ref_offset + i];
+    for (int i = 0; i < Q_size; ++i) data.Q[i] = parameters[Q_offset + i];
+    for (int i = 0; i < R_size; ++i) data.R[i] = parameters[R_offset + i];
+    for (int i = 0; i < Q_N_size; ++i) data.Q_N[i] = parameters[Q_N_offset + i];
+    data.Qbeta = parameters[Qbeta_offset];
+    for (int i = 0; i < W_env_l1_size; ++i) data.W_env_l1[i] = parameters[W_env_l1_offset + i];
+    for (int i = 0; i < W_env_l2_size; ++i) data.W_env_l2[i] = parameters[W_env_l2_offset + i];
+    for (int i = 0; i < W_obs_l1_size; ++i) data.W_obs_l1[i] = parameters[W_obs_l1_offset + i];
+    for (int i = 0; i < W_obs_l2_size; ++i) data.W_obs_l2[i] = parameters[W_obs_l2_offset + i];
+    for (int i = 0; i < du_max_size; ++i) data.du_max[i] = parameters[du_max_offset + i];
+    for (int i = 0; i < obstacle_center_size; ++i) data.obstacle_center[i] = parameters[obstacle_center_offset + i];
+    for (int i = 0; i < obstacle_radius_size; ++i) data.obstacle_radius[i] = parameters[obstacle_radius_offset + i];
+    for (int i = 0; i < obstacle_active_size; ++i) data.obstacle_active[i] = parameters[obstacle_active_offset + i];
+    for (int i = 0; i < wind_size; ++i) data.wind[i] = parameters[wind_offset + i];
+    return data;
+  }
 };
 
 }  // namespace aircraft

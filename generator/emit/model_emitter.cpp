@@ -6,6 +6,7 @@
 
 #include "ad/derivatives.hpp"
 #include "emit/cpp_function.hpp"
+#include "emit/model_types.hpp"
 #include "emit/names.hpp"
 #include "emit/template_renderer.hpp"
 #include "expr/evaluator.hpp"
@@ -50,6 +51,44 @@ struct ModelFunctions {
   std::vector<ModelFunction> solver, host_declared_always, host_only;
 };
 
+// A vector function of (x, u, p), or of (x, p) at the terminal node, with the structural nonzeros
+// of its Jacobians: the generated Model gets its value, its dense Jacobians and their patterns.
+struct VectorFunction {
+  std::string name, value, what;  // "stage_residual", "r", "r, ny"
+  std::vector<Expr> rows;
+  bool with_u = false;
+  ad::SparseMatrix Jx, Ju;
+};
+
+VectorFunction vector_function(const ocp::Problem& problem, std::string name, std::string value, std::string what,
+                               const std::vector<Expr>& rows, bool with_u) {
+  VectorFunction v{std::move(name), std::move(value), std::move(what), rows, with_u, ad::jacobian(rows, problem.x), {}};
+  if (with_u) v.Ju = ad::jacobian(rows, problem.u);
+  return v;
+}
+
+// The residuals and path constraints, stage and terminal, in the Model's order.
+struct VectorFunctions {
+  VectorFunction stage_residual, terminal_residual, stage_constraint, terminal_constraint;
+};
+
+VectorFunctions vector_functions(const ocp::Problem& problem) {
+  return {vector_function(problem, "stage_residual", "r", "r, ny", problem.stage_cost.residual, true),
+          vector_function(problem, "terminal_residual", "r", "rN, nyN", problem.terminal_cost.residual, false),
+          vector_function(problem, "stage_constraint", "h", "h, nh", problem.stage_constraints.h, true),
+          vector_function(problem, "terminal_constraint", "h", "hN, nhN", problem.terminal_constraints.h, false)};
+}
+
+// The patterns of every Jacobian the Model defines, as compressed columns.
+std::string jacobian_patterns(const ad::SparseMatrix& Jx, const ad::SparseMatrix& Ju, const VectorFunctions& v) {
+  std::string out = emit_sparsity("ode_jacobian_x", Jx.pattern, "  ") + emit_sparsity("ode_jacobian_u", Ju.pattern, "  ");
+  for (const VectorFunction* f : {&v.stage_residual, &v.terminal_residual, &v.stage_constraint, &v.terminal_constraint}) {
+    out += emit_sparsity(f->name + "_jacobian_x", f->Jx.pattern, "  ");
+    if (f->with_u) out += emit_sparsity(f->name + "_jacobian_u", f->Ju.pattern, "  ");
+  }
+  return out;
+}
+
 // Everything one model function is made of, in the Model concept's argument order.
 class FunctionBuilder {
  public:
@@ -71,14 +110,18 @@ class FunctionBuilder {
     return m;
   }
 
-  // Dense Jacobians of `rows` with respect to x and, if with_u, u.
-  std::vector<CppOutput> with_jacobians(const std::string& value_name, const std::vector<Expr>& rows,
-                                        bool with_u, const std::string& what) const {
-    std::vector<CppOutput> out = {{value_name, rows, what}};
-    const int m = static_cast<int>(rows.size());
-    out.push_back(dense_output("Jx", ad::jacobian(rows, p_.x).to_dense(), fmt::format("d{}/dx, {} x {}, column-major", value_name, m, p_.x.size())));
-    if (with_u) out.push_back(dense_output("Ju", ad::jacobian(rows, p_.u).to_dense(), fmt::format("d{}/du, {} x {}, column-major", value_name, m, p_.u.size())));
-    return out;
+  // name(x, [u,] p, value, Jx, [Ju]) with the dense Jacobians, and name_value(x, [u,] p, value)
+  // without them (a line search evaluates trial points without linearising).
+  std::vector<ModelFunction> emit_with_value(const VectorFunction& v, const std::string& comment) const {
+    std::vector<CppInput> in = {x()};
+    if (v.with_u) in.push_back(u());
+    in.push_back(p());
+    const CppOutput value{v.value, v.rows, v.what};
+    const int m = static_cast<int>(v.rows.size());
+    std::vector<CppOutput> out = {value};
+    out.push_back(dense_output("Jx", v.Jx.to_dense(), fmt::format("d{}/dx, {} x {}, column-major", v.value, m, p_.x.size())));
+    if (v.with_u) out.push_back(dense_output("Ju", v.Ju.to_dense(), fmt::format("d{}/du, {} x {}, column-major", v.value, m, p_.u.size())));
+    return {emit(v.name, comment, in, std::move(out)), emit(v.name + "_value", fmt::format("the value of {} without the Jacobians: {}", v.name, v.what), in, {value})};
   }
 
   // A new input vector of n weights named `name`: the c of the weighted Hessians.
@@ -163,36 +206,38 @@ BoundSets bound_sets(const ocp::Problem& problem) {
   return s;
 }
 
-// The ODE, cost and constraint functions with their derivatives, each in its place.
-ModelFunctions model_functions(const ocp::Problem& problem, const FunctionBuilder& b, const BoundSets& bs,
-                               const ad::SparseMatrix& Jx, const ad::SparseMatrix& Ju) {
+// f, its dense Jacobians (host), and its structural nonzeros, which ode_forward (in the template)
+// multiplies into the sensitivities.
+void add_ode_functions(ModelFunctions& f, const ocp::Problem& problem, const FunctionBuilder& b,
+                       const ad::SparseMatrix& Jx, const ad::SparseMatrix& Ju) {
   const int nx = static_cast<int>(problem.x.size()), nu = static_cast<int>(problem.u.size());
-  const auto& sc = problem.stage_constraints;
-  const auto& tc = problem.terminal_constraints;
-  ModelFunctions f;
   f.solver.push_back(b.emit("ode", "f(x, u, p) = dx/dt", {b.x(), b.u(), b.p()}, {{"f", problem.ode, "f, nx"}}));
   f.host_declared_always.push_back(
       b.emit("ode_jacobian", "f and its Jacobians", {b.x(), b.u(), b.p()},
              {{"f", problem.ode, "f, nx"},
               dense_output("Jx", Jx.to_dense(), fmt::format("df/dx, {} x {}, column-major", nx, nx)),
               dense_output("Ju", Ju.to_dense(), fmt::format("df/du, {} x {}, column-major", nx, nu))}));
-  // ode_forward (in the template) multiplies these nonzeros into the sensitivities.
   f.solver.push_back(b.emit("ode_jacobian_nonzeros", "f and the structural nonzeros of df/dx and df/du, in pattern order",
                             {b.x(), b.u(), b.p()},
                             {{"f", problem.ode, "f, nx"},
                              nonzeros_output("jx", Jx, fmt::format("df/dx, {} nonzeros", Jx.pattern.nnz())),
                              nonzeros_output("ju", Ju, fmt::format("df/du, {} nonzeros", Ju.pattern.nnz()))}));
-  f.solver.push_back(b.emit("stage_residual", "stage least-squares residual and its Jacobians", {b.x(), b.u(), b.p()},
-                            b.with_jacobians("r", problem.stage_cost.residual, true, "r, ny")));
+}
+
+// The cost, constraint and bound functions the real-time solver calls (each vector function with
+// its value-only twin), and the second derivatives (host).
+void add_stage_functions(ModelFunctions& f, const ocp::Problem& problem, const FunctionBuilder& b, const BoundSets& bs,
+                         const VectorFunctions& v) {
+  const auto& sc = problem.stage_constraints;
+  const auto& tc = problem.terminal_constraints;
+  const auto add = [&](std::vector<ModelFunction> functions) { f.solver.insert(f.solver.end(), functions.begin(), functions.end()); };
+  add(b.emit_with_value(v.stage_residual, "stage least-squares residual and its Jacobians"));
   f.solver.push_back(b.emit("stage_weights", "stage weights w(p)", {b.p()}, {{"w", problem.stage_cost.weight, "w, ny"}}));
-  f.solver.push_back(b.emit("terminal_residual", "terminal residual and its Jacobian", {b.x(), b.p()},
-                            b.with_jacobians("r", problem.terminal_cost.residual, false, "rN, nyN")));
+  add(b.emit_with_value(v.terminal_residual, "terminal residual and its Jacobian"));
   f.solver.push_back(b.emit("terminal_weights", "terminal weights wN(p)", {b.p()}, {{"w", problem.terminal_cost.weight, "wN, nyN"}}));
-  f.solver.push_back(b.emit("stage_constraint", "stage path constraints and their Jacobians", {b.x(), b.u(), b.p()},
-                            b.with_jacobians("h", sc.h, true, "h, nh")));
+  add(b.emit_with_value(v.stage_constraint, "stage path constraints and their Jacobians"));
   f.solver.push_back(b.emit("stage_constraint_bounds", "bounds lh(p) <= h <= uh(p)", {b.p()}, {{"lh", sc.lower, ""}, {"uh", sc.upper, ""}}));
-  f.solver.push_back(b.emit("terminal_constraint", "terminal path constraints and their Jacobian", {b.x(), b.p()},
-                            b.with_jacobians("h", tc.h, false, "hN, nhN")));
+  add(b.emit_with_value(v.terminal_constraint, "terminal path constraints and their Jacobian"));
   f.solver.push_back(b.emit("terminal_constraint_bounds", "bounds of the terminal constraints", {b.p()}, {{"lh", tc.lower, ""}, {"uh", tc.upper, ""}}));
   f.host_only.push_back(b.emit_hessian("ode_hessian", "f", problem.ode, true));
   f.host_only.push_back(b.emit_hessian("stage_residual_hessian", "r", problem.stage_cost.residual, true));
@@ -205,7 +250,6 @@ ModelFunctions model_functions(const ocp::Problem& problem, const FunctionBuilde
                             {{"zl", sc.z_lower, ""}, {"zu", sc.z_upper, ""}, {"Zl", sc.Z_lower, ""}, {"Zu", sc.Z_upper, ""}}));
   f.solver.push_back(b.emit("terminal_slack_weights", "slack penalties of the soft terminal rows", {b.p()},
                             {{"zl", tc.z_lower, ""}, {"zu", tc.z_upper, ""}, {"Zl", tc.Z_lower, ""}, {"Zu", tc.Z_upper, ""}}));
-  return f;
 }
 
 TemplateData key_values(const std::vector<std::pair<std::string, std::string>>& items) {
@@ -243,7 +287,7 @@ TemplateData texts(const std::vector<ModelFunction>& functions, std::string Mode
 
 // The keys of the header: sizes, discretisation, index sets, defaults, sparsity, declarations.
 TemplateData header_data(const ocp::Problem& problem, const ModelFunctions& f, const BoundSets& bs,
-                         const ad::SparseMatrix& Jx, const ad::SparseMatrix& Ju) {
+                         const ad::SparseMatrix& Jx, const ad::SparseMatrix& Ju, const VectorFunctions& v) {
   const auto& sc = problem.stage_constraints;
   const auto& tc = problem.terminal_constraints;
   const std::vector<int> idxsh = soft_rows(sc), idxshN = soft_rows(tc);
@@ -269,11 +313,12 @@ TemplateData header_data(const ocp::Problem& problem, const ModelFunctions& f, c
   data.set("newton_iterations", std::to_string(problem.discretization.newton_iterations));
   data.set("index_sets", index_sets({{"idxbx", bs.idxbx}, {"idxbu", bs.idxbu}, {"idxsh", idxsh}, {"idxshN", idxshN}}));
   data.set("default_parameters", join(defaults));
-  data.set("sparsity", emit_sparsity("ode_jacobian_x", Jx.pattern, "  ") + emit_sparsity("ode_jacobian_u", Ju.pattern, "  "));
+  data.set("sparsity", jacobian_patterns(Jx, Ju, v));
   std::vector<ModelFunction> always = f.solver;
   always.insert(always.end(), f.host_declared_always.begin(), f.host_declared_always.end());
   data.set("declarations", texts(always, &ModelFunction::declaration));
   data.set("host_declarations", texts(f.host_only, &ModelFunction::declaration));
+  add_model_types(data, problem);
   return data;
 }
 
@@ -285,9 +330,12 @@ std::vector<GeneratedFile> emit_model(const ocp::Problem& problem) {
   const ad::SparseMatrix Jx = ad::jacobian(problem.ode, problem.x);
   const ad::SparseMatrix Ju = ad::jacobian(problem.ode, problem.u);
   const BoundSets bs = bound_sets(problem);
-  const ModelFunctions f = model_functions(problem, b, bs, Jx, Ju);
+  const VectorFunctions v = vector_functions(problem);
+  ModelFunctions f;
+  add_ode_functions(f, problem, b, Jx, Ju);
+  add_stage_functions(f, problem, b, bs, v);
 
-  const TemplateData header = header_data(problem, f, bs, Jx, Ju);
+  const TemplateData header = header_data(problem, f, bs, Jx, Ju, v);
   TemplateData solver;
   solver.set("name", problem.name);
   solver.set("functions", texts(f.solver, &ModelFunction::definition));

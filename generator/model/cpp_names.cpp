@@ -43,14 +43,16 @@ const std::regex macro_families(
     "(FLT|DBL|LDBL)_[A-Z0-9_]+|FP_[A-Z0-9_]+|FE_[A-Z0-9_]+|M_[A-Z0-9_]+|EIGEN_[A-Za-z0-9_]*");
 
 // ocpgen::RtiSolver's public members (runtime/include/ocpgen/rti.hpp), the names the solver
-// template adds, and the namespaces generated code names inside its own namespace.
+// template adds, the types the model template declares beside Model and NodeData's functions,
+// and the namespaces generated code names inside its own namespace.
 const std::vector<std::string_view> api_names = {
     "N", "nx", "nu", "np", "nh", "nhN", "dims", "State", "Control", "Parameters", "Qp", "QpSolution",
     "RtiSolver", "parameters", "set_state_guess", "set_control_guess", "state", "control", "multipliers",
     "constraint_values", "terminal_constraint_values", "qp", "options", "qp_options", "stats", "preparation",
     "feedback", "shift", "sqp", "kkt_residual", "initialize", "initialized", "initialized_", "default_control",
     "start_at", "Base",
-    "Model", "Solver", "StateIndex", "ControlIndex", "ocpgen", "std", "Eigen"};
+    "Model", "Solver", "StateIndex", "ControlIndex", "SoftRowIndex", "TerminalSoftRowIndex", "NodeData",
+    "to_parameters", "from_parameters", "ocpgen", "std", "Eigen"};
 
 template <std::size_t n>
 bool among(const std::string_view (&list)[n], const std::string& name) {

@@ -155,6 +155,7 @@ void Lowering::lower_constraint(const Statement& s, int order, const std::string
       out.Z_upper.push_back(graph.adopt(at(*l2, k)));
     }
     out.row_names.push_back(row_name(name, shape, static_cast<int>(k)));
+    out.row_statements.push_back(s.name);
   }
 }
 

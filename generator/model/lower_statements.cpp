@@ -45,7 +45,7 @@ std::optional<ocp::Problem> Lowering::run() {
 void Lowering::lower_all() {
   const std::vector<Statement>& statements = program_.statements;
   for (std::size_t i = 0; i < statements.size(); ++i) declare(statements[i], static_cast<int>(i));
-  check_block_names();
+  check_derived_parameter_names();
   create_variables();
   dependence_.emplace(problem_.x, problem_.u, problem_.p);
   const Statement* discretization = nullptr;
@@ -89,19 +89,26 @@ Lowering::Declaration* Lowering::declaration_of(const Statement& s) {
   return found != globals_.end() && found->second.statement == &s ? &found->second : nullptr;
 }
 
-// Parameter p gives the generated solver the type p_block: another parameter cannot be called that.
-void Lowering::check_block_names() {
-  const std::string suffix = "_block";
+// Parameter p gives the generated code the names p_block (Solver's type of its block), p_offset and
+// p_size (NodeData's constants): another parameter cannot be called any of them.
+void Lowering::check_derived_parameter_names() {
+  struct Derived {
+    std::string suffix, what;
+  };
+  const Derived derived[] = {{"_block", "the generated type of parameter '{}' (Solver::{})"},
+                             {"_offset", "the offset of parameter '{}' in the generated NodeData (NodeData::{})"},
+                             {"_size", "the size of parameter '{}' in the generated NodeData (NodeData::{})"}};
   for (const auto& [name, d] : globals_) {
-    if (d.statement->kind != Statement::Kind::parameter || name.size() <= suffix.size() ||
-        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
-      continue;
-    auto stem = globals_.find(name.substr(0, name.size() - suffix.size()));
-    if (stem == globals_.end() || stem->second.statement->kind != Statement::Kind::parameter) continue;
-    diagnostics_.error(d.statement->name_where, fmt::format("'{}' is the generated type of parameter '{}' "
-                                                            "(Solver::{}), so it cannot name another parameter",
-                                                            name, stem->first, name));
-    diagnostics_.note(stem->second.statement->name_where, fmt::format("parameter '{}' is here", stem->first));
+    if (d.statement->kind != Statement::Kind::parameter) continue;
+    for (const Derived& k : derived) {
+      if (name.size() <= k.suffix.size() || name.compare(name.size() - k.suffix.size(), k.suffix.size(), k.suffix) != 0)
+        continue;
+      auto stem = globals_.find(name.substr(0, name.size() - k.suffix.size()));
+      if (stem == globals_.end() || stem->second.statement->kind != Statement::Kind::parameter) continue;
+      diagnostics_.error(d.statement->name_where, fmt::format("'{}' is {}, so it cannot name another parameter", name,
+                                                              fmt::format(fmt::runtime(k.what), stem->first, name)));
+      diagnostics_.note(stem->second.statement->name_where, fmt::format("parameter '{}' is here", stem->first));
+    }
   }
 }
 

@@ -42,7 +42,7 @@ class Lowering {
   void lower_all();
   void reserve_rows(std::size_t count, const SourceLocation& where);  // throws LimitReached past max_rows
   void declare(const Statement& s, int order);
-  void check_block_names();
+  void check_derived_parameter_names();
   // The declaration `s` made, or nullptr (a duplicate or a built-in name, reported by declare).
   Declaration* declaration_of(const Statement& s);
   void create_variables();

@@ -47,6 +47,9 @@ struct ConstraintRows {
   std::vector<bool> soft;
   std::vector<expr::Expr> z_lower, z_upper, Z_lower, Z_upper;  // one per soft row, in row order
   std::vector<std::string> row_names;
+  // The constraint statement each row comes from (its name without a loop's or a vector's index):
+  // the generated SoftRowIndex names each statement's soft rows.
+  std::vector<std::string> row_statements;
 };
 
 // lower <= v[index] <= upper for one state or control component.

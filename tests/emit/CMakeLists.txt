@@ -28,3 +28,10 @@ target_include_directories(emit_compiled_test PRIVATE ${generated_dir})
 add_dependencies(emit_compiled_test emit_test_generated)
 
 ocpgen_add_test(emit_text_test SOURCES cpp_function_test.cpp template_renderer_test.cpp LIBS emit_test_support)
+
+# The committed aircraft model's value-only functions, Jacobian patterns, NodeData and
+# SoftRowIndex, against its full functions and the model file.
+if(TARGET aircraft_solver)
+  ocpgen_add_test(emit_aircraft_model_api_test SOURCES aircraft_model_api_test.cpp
+    LIBS aircraft_solver ocpgen_frontend)
+endif()

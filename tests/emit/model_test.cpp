@@ -4,11 +4,14 @@
 
 #include <cmath>
 #include <functional>
+#include <random>
+#include <type_traits>
 #include <ocpgen/model.hpp>
 #include <vector>
 
 #include "aircraft_test_model.hpp"
 #include "expr/evaluator.hpp"
+#include "model_checks.hpp"
 #include "test_functions.hpp"
 
 namespace ocpgen::test {
@@ -17,6 +20,7 @@ namespace {
 using M = aircraft_test::Model;
 static_assert(ocpgen::OcpModel<M>);
 static_assert(ocpgen::HasSecondDerivatives<M>);
+static_assert(ocpgen::HasValueFunctions<M> && ocpgen::HasJacobianPatterns<M>);
 static_assert(M::nx == 22 && M::nu == 4 && M::np == 4 && M::ny == 26 && M::nyN == 22);
 static_assert(M::nh == 2 && M::nsh == 1 && M::idxsh[0] == 0 && M::nbx == 3 && M::nbu == 4);
 static_assert(M::dt == 0.5 && M::integrator == ocpgen::IntegratorKind::radau_iia);
@@ -91,6 +95,34 @@ TEST(EmittedModel, ResidualJacobiansAreTheIdentityForStateAndControlResiduals) {
   M::stage_constraint(x.data(), u.data(), p.data(), h.data(), Hx.data(), Hu.data());
   EXPECT_NEAR(h[0], 50.0, 1e-12);
   EXPECT_NEAR(Hx[static_cast<std::size_t>(3 * M::nh)], 1.0, 1e-12);  // d|v|/dv_x at v = (50, 0, 0)
+}
+
+TEST(EmittedModel, ValueFunctionsAndJacobianPatternsAgreeWithTheFullFunctions) {
+  expect_valid_patterns<M>();
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> d(-0.3, 0.3);
+  for (int trial = 0; trial < 10; ++trial) {
+    std::vector<double> x = level_flight_state(50, 0.1, 4.6, 0.19);
+    std::array<double, M::nu> u{};
+    std::array<double, M::np> p = M::default_parameters;
+    for (double& v : x) v += d(rng);
+    for (double& v : u) v = d(rng);
+    for (double& v : p) v += d(rng);
+    expect_value_functions_match<M>(x.data(), u.data(), p.data());
+    EXPECT_GT(expect_jacobians_inside_patterns<M>(x.data(), u.data(), p.data()), 0);
+  }
+}
+
+TEST(EmittedModel, NodeDataAndSoftRowIndicesNameTheParametersAndSlacks) {
+  using aircraft_test::NodeData;
+  static_assert(NodeData::wind_offset == 0 && NodeData::wind_size == 3 && NodeData::v_max_offset == 3);
+  static_assert(std::is_same_v<decltype(NodeData::v_max), double>);
+  static_assert(aircraft_test::SoftRowIndex::airspeed == 0);
+  const NodeData d = NodeData::from_parameters(M::default_parameters);
+  EXPECT_EQ(d.v_max, 63.0);
+  std::array<double, M::np> back{};
+  d.to_parameters(back);
+  EXPECT_EQ(back, M::default_parameters);
 }
 
 // The emitted weighted Hessian H = d2(c'g)/dz2 against central differences of the emitted

@@ -81,6 +81,7 @@ ocp::Problem aircraft_problem() {
   pr.stage_constraints.lower = {0.0, -0.75};
   pr.stage_constraints.upper = {0.95 * v_max, 0.75};
   pr.stage_constraints.soft = {true, false};
+  pr.stage_constraints.row_statements = {"airspeed", "thrust_lag"};
   pr.stage_constraints.z_lower = {0.0};
   pr.stage_constraints.z_upper = {10.0};
   pr.stage_constraints.Z_lower = {0.0};

@@ -90,27 +90,37 @@ std::string between(const std::string& text, const std::string& from, const std:
   return text.substr(begin + from.size(), end == std::string::npos ? std::string::npos : end - begin - from.size());
 }
 
-// The public names of ocpgen::RtiSolver and of what solver.hpp.mustache declares (a model symbol
-// spelled SYMBOL).
-std::set<std::string> generated_solver_names() {
-  std::set<std::string> names = declared_names(between(read("runtime/include/ocpgen/rti.hpp"), " public:", " private:"));
-  std::string solver = read("templates/solver.hpp.mustache");
-  solver = solver.substr(solver.find("namespace <%name%> {") + 20);
+// A template's C++ after `namespace <%name%> {`, with a model symbol's tag spelled SYMBOL and
+// every other value tag T.
+std::string template_code(const std::string& path, const std::set<std::string>& symbol_tags) {
+  std::string text = read(path);
+  text = text.substr(text.find("namespace <%name%> {") + 20);
   std::string plain;
-  for (std::size_t i = 0; i < solver.size();) {
-    if (solver.compare(i, 2, "<%") != 0) {
-      plain += solver[i++];
+  for (std::size_t i = 0; i < text.size();) {
+    if (text.compare(i, 2, "<%") != 0) {
+      plain += text[i++];
       continue;
     }
-    std::size_t end = solver.find("%>", i);
-    std::string tag = solver.substr(i + 2, end - i - 2);
-    if (tag == "symbol") plain += "SYMBOL";
+    std::size_t end = text.find("%>", i);
+    std::string tag = text.substr(i + 2, end - i - 2);
+    if (symbol_tags.count(tag)) plain += "SYMBOL";
     else if (tag[0] != '#' && tag[0] != '/' && tag[0] != '^') plain += "T";
     i = end + 2;
   }
-  for (const std::string& n : declared_names(plain)) names.insert(n);  // StateIndex, ControlIndex, Solver
-  for (const std::string& n : declared_names(between(plain, " public:", "\n};"))) names.insert(n);
-  names.insert("Model");  // model.hpp.mustache's struct, which the solver names
+  return plain;
+}
+
+// The public names of ocpgen::RtiSolver, of what solver.hpp.mustache declares and of the types
+// model.hpp.mustache declares beside Model (a model symbol spelled SYMBOL).
+std::set<std::string> generated_solver_names() {
+  std::set<std::string> names = declared_names(between(read("runtime/include/ocpgen/rti.hpp"), " public:", " private:"));
+  const std::string solver = template_code("templates/solver.hpp.mustache", {"symbol"});
+  for (const std::string& n : declared_names(solver)) names.insert(n);  // StateIndex, ControlIndex, Solver
+  for (const std::string& n : declared_names(between(solver, " public:", "\n};"))) names.insert(n);
+  // Model, SoftRowIndex, NodeData, ...; inside NodeData a parameter's name is the tag `name`.
+  const std::string model = template_code("templates/model.hpp.mustache", {"name", "key"});
+  for (const std::string& n : declared_names(model)) names.insert(n);
+  for (const std::string& n : declared_names(between(model, "struct NodeData {", "\n};"))) names.insert(n);
   return names;
 }
 
@@ -144,7 +154,8 @@ TEST(CppNames, EveryPublicNameOfTheGeneratedSolverIsRefused) {
   std::set<std::string> names = generated_solver_names();
   // The parse found the API: a few names every version of it has.
   for (const char* known : {"N", "nx", "dims", "QpSolution", "kkt_residual", "preparation", "feedback", "State",
-                            "Solver", "StateIndex", "SYMBOL_block",
+                            "Solver", "StateIndex", "SYMBOL_block", "Model", "NodeData", "SoftRowIndex",
+                            "to_parameters", "from_parameters", "SYMBOL_offset",
                             "set_SYMBOL", "set_SYMBOL_all", "set_state_guess"})
     EXPECT_TRUE(names.count(known)) << known << " not found in the headers";
   for (const std::string& name : names) {
@@ -181,6 +192,17 @@ TEST(CppNames, AParameterAndAnotherOnesBlockAliasClash) {
   ASSERT_FALSE(l.problem);
   EXPECT_EQ(l.diagnostics.all().front().where.line, 5) << l.report;
   EXPECT_NE(l.report.find("'wind_block' is the generated type of parameter 'wind'"), std::string::npos) << l.report;
+}
+
+TEST(CppNames, AParameterAndAnotherOnesNodeDataConstantsClash) {
+  for (const char* suffix : {"_offset", "_size"}) {
+    auto l = load_text(fmt::format("state x\ncontrol u\nder x = u\nparam wind = 1\nparam wind{} = 2\n", suffix));
+    ASSERT_FALSE(l.problem) << suffix;
+    EXPECT_EQ(l.diagnostics.all().front().where.line, 5) << l.report;
+    EXPECT_NE(l.report.find(fmt::format("'wind{}' is the {} of parameter 'wind' in the generated NodeData", suffix,
+                                        suffix + 1)),
+              std::string::npos) << l.report;
+  }
 }
 
 TEST(CppNames, TheModelNameIsChecked) {

@@ -89,4 +89,35 @@ concept HasSecondDerivatives = requires(const double* x, const double* u, const 
   { M::terminal_constraint_hessian(x, p, c, H) } noexcept;
 };
 
+// Optional value-only twins of the residual and constraint functions (the generator emits them):
+// the same r, rN, h, hN as the full functions, without the Jacobians, for evaluations that do not
+// linearise (a line search's trial points).
+template <class M>
+concept HasValueFunctions = requires(const double* x, const double* u, const double* p, double* out) {
+  { M::stage_residual_value(x, u, p, out) } noexcept;
+  { M::terminal_residual_value(x, p, out) } noexcept;
+  { M::stage_constraint_value(x, u, p, out) } noexcept;
+  { M::terminal_constraint_value(x, p, out) } noexcept;
+};
+
+// Optional structural patterns of the dense Jacobians the Model's functions write, in compressed
+// columns as ode_jacobian_x / _u: <name>_col_start (columns + 1 entries) and <name>_row (the row
+// of each structural nonzero, increasing within a column). An entry outside the pattern is zero at
+// every point, so a consumer may skip it instead of scanning for zeros.
+template <class M>
+concept HasJacobianPatterns = requires {
+  M::stage_residual_jacobian_x_col_start; M::stage_residual_jacobian_x_row;
+  M::stage_residual_jacobian_u_col_start; M::stage_residual_jacobian_u_row;
+  M::terminal_residual_jacobian_x_col_start; M::terminal_residual_jacobian_x_row;
+  M::stage_constraint_jacobian_x_col_start; M::stage_constraint_jacobian_x_row;
+  M::stage_constraint_jacobian_u_col_start; M::stage_constraint_jacobian_u_row;
+  M::terminal_constraint_jacobian_x_col_start; M::terminal_constraint_jacobian_x_row;
+  requires M::stage_residual_jacobian_x_col_start.size() == M::nx + 1;
+  requires M::stage_residual_jacobian_u_col_start.size() == M::nu + 1;
+  requires M::terminal_residual_jacobian_x_col_start.size() == M::nx + 1;
+  requires M::stage_constraint_jacobian_x_col_start.size() == M::nx + 1;
+  requires M::stage_constraint_jacobian_u_col_start.size() == M::nu + 1;
+  requires M::terminal_constraint_jacobian_x_col_start.size() == M::nx + 1;
+};
+
 }  // namespace ocpgen
