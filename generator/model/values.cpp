@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <functional>
-#include <map>
 
 namespace ocpgen::model {
 
@@ -213,97 +212,75 @@ Value Operations::elementwise(const std::vector<Argument>& args, const SourceLoc
   return checked({out, true}, where);
 }
 
-const std::vector<std::string>& Operations::function_names() {
-  static const std::vector<std::string> names = {
-      "sqrt", "exp", "log", "sin", "cos", "tan", "atan", "tanh", "abs", "square", "atan2", "min", "max",
-      "sat", "smooth_sat", "select", "dot", "cross", "norm", "squared_norm", "normalize", "transpose",
-      "skew", "sum", "diag", "eye", "zeros", "ones"};
-  return names;
-}
+const std::vector<std::string>& Operations::function_names() { return expr::builtin_names(); }
 
 Value Operations::call(const std::string& name, const std::vector<Argument>& args, const SourceLocation& where) {
   for (const Argument& a : args)
     if (!a.value.ok) return Value::poison();
-  using Unary = Expr (*)(const Expr&);
-  static const std::map<std::string, Unary> unary = {
-      {"sqrt", expr::sqrt}, {"exp", expr::exp}, {"log", expr::log}, {"sin", expr::sin}, {"cos", expr::cos},
-      {"tan", expr::tan}, {"atan", expr::atan}, {"tanh", expr::tanh}, {"abs", expr::abs}, {"square", expr::square}};
-  using Binary = Expr (*)(const Expr&, const Expr&);
-  static const std::map<std::string, Binary> binary = {{"atan2", expr::atan2}, {"min", expr::min}, {"max", expr::max}};
-  using Ternary = Expr (*)(const Expr&, const Expr&, const Expr&);
-  static const std::map<std::string, Ternary> ternary = {
-      {"sat", expr::sat}, {"smooth_sat", expr::smooth_sat}, {"select", expr::select}};
-
-  if (auto f = unary.find(name); f != unary.end()) {
-    if (!expect_count(name, args, 1, where)) return Value::poison();
-    if (name == "log" && has_constant_zero(args[0].value)) {
-      diagnostics_.error(where, "log of a constant zero");
-      return Value::poison();
-    }
-    return elementwise(args, where, name, [&](const std::vector<Expr>& x) { return f->second(x[0]); });
+  const expr::BuiltinInfo* f = expr::builtin_info(name);
+  if (f == nullptr) {
+    std::string hint = closest_name(name, function_names());
+    diagnostics_.error(where, fmt::format("unknown function '{}'{}", name,
+                                          hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint)));
+    return Value::poison();
   }
-  if (auto f = binary.find(name); f != binary.end()) {
-    if (!expect_count(name, args, 2, where)) return Value::poison();
-    return elementwise(args, where, name, [&](const std::vector<Expr>& x) { return f->second(x[0], x[1]); });
+  switch (f->kind) {
+    case expr::BuiltinKind::entrywise: return call_entrywise(*f, args, where);
+    case expr::BuiltinKind::matrix: return call_on_matrices(*f, args, where);
+    case expr::BuiltinKind::sizes: return call_with_sizes(*f, args, where);
   }
-  if (auto f = ternary.find(name); f != ternary.end()) {
-    if (!expect_count(name, args, 3, where)) return Value::poison();
-    return elementwise(args, where, name, [&](const std::vector<Expr>& x) { return f->second(x[0], x[1], x[2]); });
-  }
-  auto need_vector = [&](const Argument& a, int rows) {
-    if (a.value.m.is_vector() && (rows < 0 || a.value.m.rows() == rows)) return true;
-    diagnostics_.error(a.where, fmt::format("dimension mismatch in '{}': expected a {} vector, found {}", name,
-                                            rows < 0 ? std::string("column") : fmt::format("{}x1", rows), a.value.shape()));
-    return false;
-  };
-  if (name == "dot" || name == "cross") {
-    if (!expect_count(name, args, 2, where)) return Value::poison();
-    if (name == "cross" && !(need_vector(args[0], 3) && need_vector(args[1], 3))) return Value::poison();
-    if (!same_shape(args[0].value, args[1].value)) {
-      diagnostics_.error(where, fmt::format("dimension mismatch in '{}': {} and {}", name, args[0].value.shape(),
-                                            args[1].value.shape()));
-      return Value::poison();
-    }
-    if (name == "cross") return {expr::cross(args[0].value.m, args[1].value.m), true};
-    return Value::scalar(expr::dot(args[0].value.m, args[1].value.m));
-  }
-  if (name == "norm" || name == "squared_norm" || name == "sum" || name == "transpose" || name == "normalize" ||
-      name == "skew" || name == "diag") {
-    if (!expect_count(name, args, 1, where)) return Value::poison();
-    const Matrix& a = args[0].value.m;
-    if (name == "norm") return Value::scalar(expr::norm(a));
-    if (name == "squared_norm") return Value::scalar(expr::squared_norm(a));
-    if (name == "sum") return Value::scalar(expr::sum(a));
-    if (name == "transpose") return {a.transpose(), true};
-    if (name == "normalize") return {a / expr::norm(a), true};
-    if (name == "skew") return need_vector(args[0], 3) ? Value{expr::skew(a), true} : Value::poison();
-    if (!need_vector(args[0], -1)) return Value::poison();
-    Matrix d(a.rows(), a.rows());
-    for (int i = 0; i < a.rows(); ++i) d(i, i) = a[i];
-    return {d, true};
-  }
-  if (name == "eye" || name == "zeros" || name == "ones") {
-    std::vector<int> sizes;
-    for (const Argument& a : args) {
-      double v = a.value.is_scalar() && a.value.is_constant() ? a.value.m[0].constant_value() : -1;
-      if (v < 1 || v > 10000 || v != std::floor(v)) {
-        diagnostics_.error(a.where, fmt::format("'{}' needs constant positive integer sizes", name));
-        return Value::poison();
-      }
-      sizes.push_back(static_cast<int>(v));
-    }
-    if (args.empty() || args.size() > (name == "eye" ? 1u : 2u)) {
-      diagnostics_.error(where, fmt::format("'{}' takes {} size{}", name, name == "eye" ? "one" : "one or two",
-                                            name == "eye" ? "" : "s"));
-      return Value::poison();
-    }
-    if (name == "eye") return {Matrix::identity(sizes[0]), true};
-    return {Matrix(sizes[0], sizes.size() > 1 ? sizes[1] : 1, name == "ones" ? 1.0 : 0.0), true};
-  }
-  std::string hint = closest_name(name, function_names());
-  diagnostics_.error(where, fmt::format("unknown function '{}'{}", name,
-                                        hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint)));
   return Value::poison();
+}
+
+Value Operations::call_entrywise(const expr::BuiltinInfo& f, const std::vector<Argument>& args, const SourceLocation& where) {
+  if (!expect_count(f.name, args, static_cast<std::size_t>(f.arguments), where)) return Value::poison();
+  if (f.refuses_constant_zero && has_constant_zero(args[0].value)) {
+    diagnostics_.error(where, fmt::format("{} of a constant zero", f.name));
+    return Value::poison();
+  }
+  return elementwise(args, where, f.name, [&](const std::vector<Expr>& x) { return f.entry(x.data()); });
+}
+
+Value Operations::call_on_matrices(const expr::BuiltinInfo& f, const std::vector<Argument>& args, const SourceLocation& where) {
+  if (!expect_count(f.name, args, static_cast<std::size_t>(f.arguments), where)) return Value::poison();
+  std::vector<Matrix> operands;
+  for (const Argument& a : args) {
+    const Matrix& m = a.value.m;
+    const bool vector_ok = f.vector_rows == expr::BuiltinInfo::any_shape ||
+                           (m.is_vector() && (f.vector_rows == expr::BuiltinInfo::any_length || m.rows() == f.vector_rows));
+    if (!vector_ok) {
+      const std::string expected = f.vector_rows == expr::BuiltinInfo::any_length ? std::string("column")
+                                                                                  : fmt::format("{}x1", f.vector_rows);
+      diagnostics_.error(a.where, fmt::format("dimension mismatch in '{}': expected a {} vector, found {}", f.name,
+                                              expected, a.value.shape()));
+      return Value::poison();
+    }
+    operands.push_back(m);
+  }
+  if (f.same_shape && !same_shape(args[0].value, args[1].value)) {
+    diagnostics_.error(where, fmt::format("dimension mismatch in '{}': {} and {}", f.name, args[0].value.shape(),
+                                          args[1].value.shape()));
+    return Value::poison();
+  }
+  return {f.matrix(operands.data()), true};
+}
+
+Value Operations::call_with_sizes(const expr::BuiltinInfo& f, const std::vector<Argument>& args, const SourceLocation& where) {
+  std::vector<int> sizes;
+  for (const Argument& a : args) {
+    double v = a.value.is_scalar() && a.value.is_constant() ? a.value.m[0].constant_value() : -1;
+    if (v < 1 || v > 10000 || v != std::floor(v)) {
+      diagnostics_.error(a.where, fmt::format("'{}' needs constant positive integer sizes", f.name));
+      return Value::poison();
+    }
+    sizes.push_back(static_cast<int>(v));
+  }
+  if (args.empty() || args.size() > static_cast<std::size_t>(f.arguments)) {
+    diagnostics_.error(where, fmt::format("'{}' takes {} size{}", f.name, f.arguments == 1 ? "one" : "one or two",
+                                          f.arguments == 1 ? "" : "s"));
+    return Value::poison();
+  }
+  return {f.sized(sizes[0], sizes.size() > 1 ? sizes[1] : 1), true};
 }
 
 }  // namespace ocpgen::model

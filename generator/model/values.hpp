@@ -8,6 +8,7 @@
 
 #include "expr/graph.hpp"
 #include "expr/matrix.hpp"
+#include "expr/op_table.hpp"
 #include "model/diagnostics.hpp"
 
 namespace ocpgen::model {
@@ -37,7 +38,7 @@ class Operations {
   Value negate(const Value& a);
   // lt, le, gt, ge, eq of two scalars (1 or 0)
   Value compare(const std::string& op, const Value& a, const Value& b, const SourceLocation& where);
-  // A built-in function (the list is in docs/language.md); unknown names are reported with a hint.
+  // A built-in function (expr::builtin_info; docs/language.md); unknown names are reported with a hint.
   Value call(const std::string& name, const std::vector<Argument>& args, const SourceLocation& where);
   // [a, b, c]: scalars make a column vector, column vectors of one length make a matrix's columns.
   Value columns(const std::vector<Argument>& items);
@@ -50,6 +51,9 @@ class Operations {
   Value checked(Value v, const SourceLocation& where);  // reports constants that came out non-finite
   Value elementwise(const std::vector<Argument>& args, const SourceLocation& where, const std::string& name,
                     const std::function<expr::Expr(const std::vector<expr::Expr>&)>& f);
+  Value call_entrywise(const expr::BuiltinInfo& f, const std::vector<Argument>& args, const SourceLocation& where);
+  Value call_on_matrices(const expr::BuiltinInfo& f, const std::vector<Argument>& args, const SourceLocation& where);
+  Value call_with_sizes(const expr::BuiltinInfo& f, const std::vector<Argument>& args, const SourceLocation& where);
   bool expect_count(const std::string& name, const std::vector<Argument>& args, std::size_t count,
                     const SourceLocation& where);
 
