@@ -1,6 +1,7 @@
 # Google Benchmark programs, one folder per part.
+ocpgen_find_benchmark()
+ocpgen_find_boost()  # bench/integrators: the adaptive reference flow
+ocpgen_find_fmt()
 foreach(part symbolic qp rti integrators)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
+  add_subdirectory(${part})
 endforeach()

@@ -1,5 +1,8 @@
 # The Ipopt reference for any Model (host only: allocates, throws). Templates live in the headers;
 # the library holds what does not depend on the model: the Ipopt session and the input readers.
+ocpgen_find_ipopt()
+ocpgen_find_fmt()
+ocpgen_find_cli11()
 add_library(ocpgen_reference STATIC
   src/input_files.cpp
   src/ipopt_session.cpp)

@@ -1,5 +1,6 @@
 # Header-only firmware runtime: no heap, no exceptions, no I/O, sizes fixed at compile time. Its only
 # dependency is Eigen.
+ocpgen_find_eigen()
 add_library(ocpgen_runtime INTERFACE)
 add_library(ocpgen::runtime ALIAS ocpgen_runtime)
 set_target_properties(ocpgen_runtime PROPERTIES EXPORT_NAME runtime)

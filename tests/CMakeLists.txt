@@ -1,4 +1,6 @@
 # One folder per unit; each adds its GoogleTest executables with ocpgen_add_test.
+ocpgen_find_gtest()
+ocpgen_find_ipopt()  # tests/qp and tests/ipopt compare with Ipopt
 # QPs of the aircraft problem, read by the QP tests and benchmarks (tests/qp/data/README.md).
 set(OCPGEN_QP_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/qp/data)
 
@@ -29,9 +31,7 @@ if(TARGET ocpgen)
 endif()
 
 foreach(unit expr ad emit qp model cli integrators rti generated ipopt ipopt_aircraft sim firmware docs)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${unit}/CMakeLists.txt)
-    add_subdirectory(${unit})
-  endif()
+  add_subdirectory(${unit})
 endforeach()
 
 # The CMake package from outside (tests/package/package_test.cmake): installs this build into a

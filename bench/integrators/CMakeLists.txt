@@ -4,7 +4,7 @@
 set(emit_tests ${PROJECT_SOURCE_DIR}/tests/emit)
 add_executable(bench_integrators_generate ${emit_tests}/generate_test_sources.cpp ${emit_tests}/aircraft_ode.cpp
                                           ${emit_tests}/test_functions.cpp)
-target_link_libraries(bench_integrators_generate PRIVATE ocpgen_symbolic)
+target_link_libraries(bench_integrators_generate PRIVATE ocpgen_emit)
 target_include_directories(bench_integrators_generate PRIVATE ${emit_tests})
 ocpgen_warnings(bench_integrators_generate)
 set(bench_integrators_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -2,7 +2,7 @@
 # (f, its sparse Jacobian, the variational product), with operation counts as counters.
 set(emit_tests ${PROJECT_SOURCE_DIR}/tests/emit)
 add_library(bench_symbolic_support STATIC ${emit_tests}/aircraft_ode.cpp ${emit_tests}/test_functions.cpp)
-target_link_libraries(bench_symbolic_support PUBLIC ocpgen_symbolic)
+target_link_libraries(bench_symbolic_support PUBLIC ocpgen_emit)
 target_include_directories(bench_symbolic_support PUBLIC ${emit_tests})
 ocpgen_warnings(bench_symbolic_support)
 

@@ -6,10 +6,8 @@
 #include "commands/depfile.hpp"
 #include "commands/output_folder.hpp"
 #include "model/cpp_names.hpp"
-#include "model/load.hpp"
-#ifdef OCPGEN_HAVE_EMITTERS
 #include "emit/emit_all.hpp"
-#endif
+#include "model/load.hpp"
 
 namespace ocpgen::cli {
 
@@ -35,7 +33,6 @@ int run_generate(const GenerateOptions& options) {
   std::vector<std::string> sources;
   std::optional<ocp::Problem> problem = load_or_report(options.model, options.name, &sources);
   if (!problem) return exit_model_error;
-#ifdef OCPGEN_HAVE_EMITTERS
   const std::vector<std::filesystem::path> keep(sources.begin(), sources.end());
   try {
     check_output_folder(options.output, keep);  // before the (slow) emission
@@ -55,10 +52,6 @@ int run_generate(const GenerateOptions& options) {
   }
   fmt::print("{}: wrote {} files to {}\n", options.model, files.size() + 1, options.output);
   return exit_ok;
-#else
-  fmt::print(stderr, "ocpgen generate: this ocpgen was built without the emitters (target ocpgen_emitters)\n");
-  return exit_model_error;
-#endif
 }
 
 }  // namespace ocpgen::cli

@@ -1,1 +1,1 @@
-ocpgen_add_test(ad_derivative_test SOURCES derivative_test.cpp jacobian_test.cpp LIBS ocpgen_symbolic)
+ocpgen_add_test(ad_derivative_test SOURCES derivative_test.cpp jacobian_test.cpp LIBS ocpgen_ad)

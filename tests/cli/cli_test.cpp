@@ -226,7 +226,6 @@ TEST_F(Cli, WriteFolderFailureLeavesTargetAndNoStaging) {
   EXPECT_EQ(entries, 1);
 }
 
-#ifdef OCPGEN_HAVE_EMITTERS
 std::map<std::string, std::string> contents(const fs::path& folder) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(folder))
@@ -312,7 +311,6 @@ TEST_F(Cli, GenerateRefusesAFolderWhoseParentCannotBeWritten) {
     expect_refused(run("generate " + model.string() + " -o " + out.string()), out.string(), "is not a folder", dir_,
                    before);
 }
-#endif
 
 }  // namespace
 }  // namespace ocpgen::cli

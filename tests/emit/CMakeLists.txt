@@ -2,7 +2,7 @@
 # time, and emit_compiled_test includes it with warnings as errors and checks it against the graph
 # evaluator.
 add_library(emit_test_support STATIC aircraft_ode.cpp test_functions.cpp)
-target_link_libraries(emit_test_support PUBLIC ocpgen_symbolic)
+target_link_libraries(emit_test_support PUBLIC ocpgen_emit)
 target_include_directories(emit_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 ocpgen_warnings(emit_test_support)
 
@@ -33,5 +33,5 @@ ocpgen_add_test(emit_text_test SOURCES cpp_function_test.cpp template_renderer_t
 # SoftRowIndex, against its full functions and the model file.
 if(TARGET aircraft_solver)
   ocpgen_add_test(emit_aircraft_model_api_test SOURCES aircraft_model_api_test.cpp
-    LIBS aircraft_solver ocpgen_frontend)
+    LIBS aircraft_solver ocpgen_model)
 endif()
