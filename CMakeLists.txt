@@ -20,7 +20,7 @@ option(OCPGEN_BUILD_GENERATED "Build the committed generated solvers (generated/
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Warnings)
-include(NativeArch)
+include(Isa)
 include(Dependencies)
 include(GNUInstallDirs)
 

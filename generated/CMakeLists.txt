@@ -5,24 +5,14 @@
 set(OCPGEN_GENERATED_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE PATH "Folder holding the generated solvers")
 include(OcpgenSolver)
 set(aircraft_dir ${OCPGEN_GENERATED_DIR}/aircraft)
-if(EXISTS ${aircraft_dir}/aircraft_solver.hpp)
-  # aircraft_solver: portable (the tests); aircraft_solver_native: with -march=native for the
-  # flight controller and the benchmarks (every file of one program must agree on the instruction
-  # set and Eigen's alignment, so the two are never linked together); aircraft_solver_firmware:
-  # the firmware profile, without the host-only file.
-  ocpgen_solver_library(aircraft_solver NAME aircraft DIR ${aircraft_dir} PROFILE host)
-  ocpgen_warnings(aircraft_solver)
-  if(OCPGEN_NATIVE_ARCH)
-    ocpgen_solver_library(aircraft_solver_native NAME aircraft DIR ${aircraft_dir} PROFILE host)
-    ocpgen_warnings(aircraft_solver_native)
-    ocpgen_native_arch(aircraft_solver_native)
-  else()
-    add_library(aircraft_solver_native ALIAS aircraft_solver)
-  endif()
-  ocpgen_solver_library(aircraft_solver_firmware NAME aircraft DIR ${aircraft_dir} PROFILE firmware)
-  ocpgen_warnings(aircraft_solver_firmware)
-endif()
-if(TARGET ocpgen_reference AND EXISTS ${aircraft_dir}/aircraft_reference.cpp)
+# aircraft_solver: the host profile (the tests, the simulator, the benchmarks), compiled for the
+# build's one instruction set (OCPGEN_ISA); aircraft_solver_firmware: the firmware profile,
+# without the host-only file.
+ocpgen_solver_library(aircraft_solver NAME aircraft DIR ${aircraft_dir} PROFILE host)
+ocpgen_warnings(aircraft_solver)
+ocpgen_solver_library(aircraft_solver_firmware NAME aircraft DIR ${aircraft_dir} PROFILE firmware)
+ocpgen_warnings(aircraft_solver_firmware)
+if(TARGET ocpgen_reference)
   add_executable(aircraft_reference ${aircraft_dir}/aircraft_reference.cpp)
   target_link_libraries(aircraft_reference PRIVATE aircraft_solver ocpgen_reference)
   ocpgen_warnings(aircraft_reference)

@@ -6,7 +6,6 @@ ocpgen_warnings(bench_rti)
 # The generated aircraft (generated/aircraft), when it is in the tree.
 if(TARGET aircraft_solver)
   add_executable(bench_rti_aircraft rti_aircraft_bench.cpp)
-  target_link_libraries(bench_rti_aircraft PRIVATE aircraft_solver_native benchmark::benchmark)
+  target_link_libraries(bench_rti_aircraft PRIVATE aircraft_solver benchmark::benchmark)
   ocpgen_warnings(bench_rti_aircraft)
-  ocpgen_native_arch(bench_rti_aircraft)
 endif()

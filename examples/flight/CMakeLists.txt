@@ -23,9 +23,8 @@ ocpgen_warnings(flight_sim_lib)
 # The generated-solver controller is the build's one heavy unit (~1 min): compiled once, linked by
 # flight_sim and examples/rti_vs_nmpc.
 add_library(flight_nmpc_controller STATIC nmpc_controller.cpp)
-target_link_libraries(flight_nmpc_controller PUBLIC flight_sim_lib aircraft_solver_native)
+target_link_libraries(flight_nmpc_controller PUBLIC flight_sim_lib aircraft_solver)
 ocpgen_warnings(flight_nmpc_controller)
-ocpgen_native_arch(flight_nmpc_controller)
 
 # The best escape from a ball: an Ipopt NLP on the plant's model (host only).
 add_library(flight_escape STATIC best_escape.cpp escape_nlp.cpp escape_report.cpp)

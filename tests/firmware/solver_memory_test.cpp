@@ -65,8 +65,8 @@ TEST(SolverMemory, QpSolverHoldsOneCopyOfTheStageJacobianAndNoneOfTheHessian) {
 }
 
 // A bound on the whole object: today's figure with little room, so that growth is a decision.
-// (The firmware issue's target, 400 KB, needs the QP data in the solver's own layout and a
-// smaller inequality state: docs/firmware.md.)
+// (A 400 KB solver needs the QP data in the solver's own layout and a smaller inequality state:
+// docs/firmware.md.)
 TEST(SolverMemory, SolverStaysWithinItsBudget) { EXPECT_LE(sizeof(Solver), 850'000u); }
 
 }  // namespace
