@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "ocp_qp_text.hpp"
+#include "ocpgen/qp/ocp_qp_residual.hpp"
 #include "ocpgen/qp/riccati_ipm.hpp"
 
 namespace ocpgen::qp::test {
@@ -51,6 +52,19 @@ void BM_AircraftUnscaledMu0(benchmark::State& state) {
 BENCHMARK(BM_AircraftUnscaledMu0)->Name("aircraft_unscaled_mu0/N:20")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Aircraft<50>)->Name("aircraft/N:50")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Aircraft<100>)->Name("aircraft/N:100")->Unit(benchmark::kMicrosecond);
+
+// The public KKT residual (ocp_qp_residual.hpp) at the IPM's solution: the price of evaluating it
+// once per IPM iteration, against the IPM's per-iteration time above.
+void BM_Residual(benchmark::State& state) {
+  constexpr Dims dm = aircraft_dims(20);
+  auto qp = std::make_unique<OcpQp<dm>>();
+  auto sol = std::make_unique<OcpQpSolution<dm>>();
+  fill_aircraft_qp(read_ocpqp_text(aircraft_qp_path()), *qp);
+  auto solver = std::make_unique<RiccatiIpm<dm>>();
+  solver->solve(*qp, *sol);
+  for (auto _ : state) benchmark::DoNotOptimize(ocp_qp_residual(*qp, *sol).max());
+}
+BENCHMARK(BM_Residual)->Name("aircraft_residual/N:20")->Unit(benchmark::kMicrosecond);
 
 // Scaling in nx: the aircraft QP with nx states; the first min(nx, 22) states keep the aircraft's
 // data, the others are decoupled, stable, unconstrained states with a quadratic cost.

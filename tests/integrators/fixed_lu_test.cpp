@@ -9,8 +9,8 @@
 #include <cmath>
 #include <random>
 
-#include "ocpgen/integrators/all_finite.hpp"
-#include "ocpgen/integrators/fixed_lu.hpp"
+#include "ocpgen/linalg/all_finite.hpp"
+#include "ocpgen/linalg/fixed_lu.hpp"
 
 namespace {
 

@@ -7,3 +7,4 @@ ocpgen_add_test(qp_aircraft_rti_test SOURCES aircraft_rti_qp_test.cpp ipopt_qp.c
 ocpgen_add_test(qp_no_allocation_test SOURCES no_allocation_test.cpp
                 LIBS ocpgen::runtime ocpgen_allocation_counter)
 ocpgen_add_test(qp_infeasibility_test SOURCES infeasibility_test.cpp LIBS ocpgen::runtime)
+ocpgen_add_test(qp_residual_test SOURCES ocp_qp_residual_test.cpp LIBS ocpgen::runtime)

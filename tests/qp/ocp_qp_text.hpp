@@ -70,50 +70,17 @@ void copy_entry(const TextEntries& entries, const std::string& name, M& m) {
 }
 
 // Fills qp from the file; stage k < dm.N takes the file's stage source(k) (so a longer horizon can
-// repeat stages), stage dm.N the file's terminal stage.
+// repeat stages), stage dm.N the file's terminal stage. The file names the fields as
+// for_each_field does, except the soft-row indices (`idxs_g`).
 template <Dims dm, class Source>
 void fill_ocp_qp(const OcpQpText& text, OcpQp<dm>& qp, Source source) {
-  copy_entry(text.global, "x0", qp.x0);
-  const TextEntries& last = text.stages.back();
-  for (int k = 0; k < dm.N; ++k) {
-    const TextEntries& s = text.stages.at(source(k));
-    copy_entry(s, "A", qp.A[k]);
-    copy_entry(s, "B", qp.B[k]);
-    copy_entry(s, "b", qp.b[k]);
-    copy_entry(s, "Q", qp.Q[k]);
-    copy_entry(s, "S", qp.S[k]);
-    copy_entry(s, "R", qp.R[k]);
-    copy_entry(s, "q", qp.q[k]);
-    copy_entry(s, "r", qp.r[k]);
-    copy_entry(s, "idxbx", qp.idxbx[k]);
-    copy_entry(s, "lbx", qp.lbx[k]);
-    copy_entry(s, "ubx", qp.ubx[k]);
-    copy_entry(s, "idxbu", qp.idxbu[k]);
-    copy_entry(s, "lbu", qp.lbu[k]);
-    copy_entry(s, "ubu", qp.ubu[k]);
-    copy_entry(s, "C", qp.C[k]);
-    copy_entry(s, "D", qp.D[k]);
-    copy_entry(s, "lg", qp.lg[k]);
-    copy_entry(s, "ug", qp.ug[k]);
-    copy_entry(s, "idxs_g", qp.idxs[k]);
-    copy_entry(s, "Zl", qp.Zl[k]);
-    copy_entry(s, "Zu", qp.Zu[k]);
-    copy_entry(s, "zl", qp.zl[k]);
-    copy_entry(s, "zu", qp.zu[k]);
-  }
-  copy_entry(last, "Q", qp.Q[dm.N]);
-  copy_entry(last, "q", qp.q[dm.N]);
-  copy_entry(last, "idxbx", qp.idxbx[dm.N]);
-  copy_entry(last, "lbx", qp.lbx[dm.N]);
-  copy_entry(last, "ubx", qp.ubx[dm.N]);
-  copy_entry(last, "C", qp.CN);
-  copy_entry(last, "lg", qp.lgN);
-  copy_entry(last, "ug", qp.ugN);
-  copy_entry(last, "idxs_g", qp.idxsN);
-  copy_entry(last, "Zl", qp.ZlN);
-  copy_entry(last, "Zu", qp.ZuN);
-  copy_entry(last, "zl", qp.zlN);
-  copy_entry(last, "zu", qp.zuN);
+  for_each_field(qp, [&](const FieldTag& tag, auto& field) {
+    const std::string name = tag.name;
+    if (name == "x0") return copy_entry(text.global, name, field);
+    const TextEntries& stage =
+        tag.stage == dm.N ? text.stages.back() : text.stages.at(source(tag.stage));
+    copy_entry(stage, name == "idxs" ? "idxs_g" : name, field);
+  });
 }
 
 // The aircraft QP of tests/qp/data, and its horizon-N variants built by repeating stages.

@@ -17,7 +17,7 @@
 // plan's next control). All memory is inside the object (large: keep it static or in one owner).
 #include <array>
 
-#include "ocpgen/integrators/all_finite.hpp"
+#include "ocpgen/linalg/all_finite.hpp"
 #include "ocpgen/integrators/integrator.hpp"
 #include "ocpgen/model.hpp"
 #include "ocpgen/qp/ocp_qp.hpp"

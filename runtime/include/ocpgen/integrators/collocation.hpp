@@ -26,10 +26,10 @@
 #include <array>
 #include <cmath>
 
-#include "ocpgen/integrators/all_finite.hpp"
+#include "ocpgen/linalg/all_finite.hpp"
 #include "ocpgen/integrators/butcher_tableau.hpp"
 #include "ocpgen/integrators/collocation_order.hpp"
-#include "ocpgen/integrators/fixed_lu.hpp"
+#include "ocpgen/linalg/fixed_lu.hpp"
 #include "ocpgen/integrators/stage_jacobian.hpp"
 #include "ocpgen/model.hpp"
 #include "ocpgen/status.hpp"

@@ -5,7 +5,7 @@
 // [Sx Su] is the exact derivative of the discrete map x_next(x, u), not an approximation of it.
 #include <array>
 
-#include "ocpgen/integrators/all_finite.hpp"
+#include "ocpgen/linalg/all_finite.hpp"
 #include "ocpgen/model.hpp"
 #include "ocpgen/status.hpp"
 

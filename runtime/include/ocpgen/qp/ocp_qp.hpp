@@ -16,6 +16,7 @@
 // owning object, never on a small stack.
 #include <Eigen/Core>
 #include <array>
+#include <type_traits>
 
 namespace ocpgen::qp {
 
@@ -93,6 +94,7 @@ struct OcpQp {
 // Multipliers of an infinite bound are 0; slacks of a side with an infinite bound are 0.
 template <Dims dm>
 struct OcpQpSolution {
+  static constexpr Dims dims = dm;
   std::array<Vec<dm.nx>, dm.N + 1> x;
   std::array<Vec<dm.nu>, dm.N> u;
   std::array<Vec<dm.nx>, dm.N> pi;  // multiplier of x_{k+1} = A_k x_k + B_k u_k + b_k
@@ -114,5 +116,120 @@ struct OcpQpSolution {
   Vec<dm.nsN> lam_suN;
   double objective = 0.0;  // QP objective at (x, u, sl, su), stage-0 terms in x0 included
 };
+
+// The field visitor: for_each_field(qp, f) calls f(FieldTag, field) for every Eigen object of an
+// OcpQp or OcpQpSolution, stage by stage (k = 0..N-1, then the terminal stage N). The terminal
+// twins (CN, lgN, ..., lam_lgN, slN, ...) are visited under the stage fields' names ("C", "lg",
+// "lam_lg", "sl") with stage N, so that code over all fields (copies, finiteness checks, zeroing,
+// loaders) is written once for every stage. The twins stay as members because the terminal
+// stage's sizes differ (no controls, ngN rows): uniform arrays of N + 1 stages would hold an unused
+// B, D, S, R and b at N in every copy of the QP.
+enum class FieldRole {
+  data,     // finite numbers
+  bound,    // lower or upper bounds: +-inf allowed (that side is absent), NaN not
+  index,    // row or state/control indices
+  ignored,  // the state boxes of stage 0 (x_0 is fixed by x0)
+};
+
+struct FieldTag {
+  const char* name;
+  int stage;  // x0 and the stage-0 fields: 0; the terminal fields: N
+  FieldRole role;
+};
+
+namespace detail {
+
+template <class Qp, class F>
+void visit_qp_fields(Qp& qp, F& f) {
+  constexpr int N = std::remove_const_t<Qp>::dims.N;
+  using R = FieldRole;
+  f(FieldTag{"x0", 0, R::data}, qp.x0);
+  for (int k = 0; k <= N; ++k) {
+    const R box = k == 0 ? R::ignored : R::bound, index = k == 0 ? R::ignored : R::index;
+    if (k < N) {
+      f(FieldTag{"A", k, R::data}, qp.A[k]);
+      f(FieldTag{"B", k, R::data}, qp.B[k]);
+      f(FieldTag{"b", k, R::data}, qp.b[k]);
+    }
+    f(FieldTag{"Q", k, R::data}, qp.Q[k]);
+    if (k < N) {
+      f(FieldTag{"S", k, R::data}, qp.S[k]);
+      f(FieldTag{"R", k, R::data}, qp.R[k]);
+    }
+    f(FieldTag{"q", k, R::data}, qp.q[k]);
+    if (k < N) f(FieldTag{"r", k, R::data}, qp.r[k]);
+    f(FieldTag{"idxbx", k, index}, qp.idxbx[k]);
+    f(FieldTag{"lbx", k, box}, qp.lbx[k]);
+    f(FieldTag{"ubx", k, box}, qp.ubx[k]);
+    if (k == N) break;
+    f(FieldTag{"idxbu", k, R::index}, qp.idxbu[k]);
+    f(FieldTag{"lbu", k, R::bound}, qp.lbu[k]);
+    f(FieldTag{"ubu", k, R::bound}, qp.ubu[k]);
+    f(FieldTag{"C", k, R::data}, qp.C[k]);
+    f(FieldTag{"D", k, R::data}, qp.D[k]);
+    f(FieldTag{"lg", k, R::bound}, qp.lg[k]);
+    f(FieldTag{"ug", k, R::bound}, qp.ug[k]);
+    f(FieldTag{"idxs", k, R::index}, qp.idxs[k]);
+    f(FieldTag{"Zl", k, R::data}, qp.Zl[k]);
+    f(FieldTag{"Zu", k, R::data}, qp.Zu[k]);
+    f(FieldTag{"zl", k, R::data}, qp.zl[k]);
+    f(FieldTag{"zu", k, R::data}, qp.zu[k]);
+  }
+  f(FieldTag{"C", N, R::data}, qp.CN);
+  f(FieldTag{"lg", N, R::bound}, qp.lgN);
+  f(FieldTag{"ug", N, R::bound}, qp.ugN);
+  f(FieldTag{"idxs", N, R::index}, qp.idxsN);
+  f(FieldTag{"Zl", N, R::data}, qp.ZlN);
+  f(FieldTag{"Zu", N, R::data}, qp.ZuN);
+  f(FieldTag{"zl", N, R::data}, qp.zlN);
+  f(FieldTag{"zu", N, R::data}, qp.zuN);
+}
+
+template <class Sol, class F>
+void visit_solution_fields(Sol& s, F& f) {
+  constexpr int N = std::remove_const_t<Sol>::dims.N;
+  constexpr FieldRole d = FieldRole::data;
+  for (int k = 0; k <= N; ++k) {
+    f(FieldTag{"x", k, d}, s.x[k]);
+    f(FieldTag{"lam_lbx", k, d}, s.lam_lbx[k]);
+    f(FieldTag{"lam_ubx", k, d}, s.lam_ubx[k]);
+    if (k == N) break;
+    f(FieldTag{"u", k, d}, s.u[k]);
+    f(FieldTag{"pi", k, d}, s.pi[k]);
+    f(FieldTag{"lam_lbu", k, d}, s.lam_lbu[k]);
+    f(FieldTag{"lam_ubu", k, d}, s.lam_ubu[k]);
+    f(FieldTag{"lam_lg", k, d}, s.lam_lg[k]);
+    f(FieldTag{"lam_ug", k, d}, s.lam_ug[k]);
+    f(FieldTag{"sl", k, d}, s.sl[k]);
+    f(FieldTag{"su", k, d}, s.su[k]);
+    f(FieldTag{"lam_sl", k, d}, s.lam_sl[k]);
+    f(FieldTag{"lam_su", k, d}, s.lam_su[k]);
+  }
+  f(FieldTag{"lam_lg", N, d}, s.lam_lgN);
+  f(FieldTag{"lam_ug", N, d}, s.lam_ugN);
+  f(FieldTag{"sl", N, d}, s.slN);
+  f(FieldTag{"su", N, d}, s.suN);
+  f(FieldTag{"lam_sl", N, d}, s.lam_slN);
+  f(FieldTag{"lam_su", N, d}, s.lam_suN);
+}
+
+}  // namespace detail
+
+template <Dims dm, class F>
+void for_each_field(OcpQp<dm>& qp, F&& f) {
+  detail::visit_qp_fields(qp, f);
+}
+template <Dims dm, class F>
+void for_each_field(const OcpQp<dm>& qp, F&& f) {
+  detail::visit_qp_fields(qp, f);
+}
+template <Dims dm, class F>
+void for_each_field(OcpQpSolution<dm>& s, F&& f) {
+  detail::visit_solution_fields(s, f);
+}
+template <Dims dm, class F>
+void for_each_field(const OcpQpSolution<dm>& s, F&& f) {
+  detail::visit_solution_fields(s, f);
+}
 
 }  // namespace ocpgen::qp

@@ -11,9 +11,9 @@
 #include <array>
 #include <cmath>
 
-#include "ocpgen/qp/fixed_gemm.hpp"
+#include "ocpgen/linalg/fixed_gemm.hpp"
+#include "ocpgen/linalg/small_cholesky.hpp"
 #include "ocpgen/qp/ocp_qp.hpp"
-#include "ocpgen/qp/small_cholesky.hpp"
 #include "ocpgen/qp/stage_inequalities.hpp"
 #include "ocpgen/status.hpp"
 
@@ -69,7 +69,7 @@ class RiccatiIpm {
   // Matrices whose rows are indexed by z (Jt, H) hold u in rows 0..nu-1 and x from row xo,
   // the first register block after u: the x columns of H then start at whole register blocks
   // (its lower-triangle tiles skip the zero rows) and H_xu, H_xx are read aligned.
-  static constexpr int nxp = kernel::padded(nx), xo = kernel::padded(nu), nzp = xo + nxp;
+  static constexpr int nxp = linalg::padded(nx), xo = linalg::padded(nu), nzp = xo + nxp;
 
   // Solves qp. On success, max_iterations and infeasible (certificate or divergence) `sol` holds
   // the last iterate; on any other failure the last finite iterate, the warm start or zeros.
@@ -102,6 +102,10 @@ class RiccatiIpm {
                   const VecJ& Jz) const noexcept;
   VecC stage_rows(const OcpQp<dm>& qp, int k, const VecX& x, const VecU& u) const noexcept;
   VecCN terminal_rows(const OcpQp<dm>& qp, const VecX& x) const noexcept;
+  // The convergence figures are the IPM's own, on its slack form (g(z) - t, lam .* t with the
+  // absent sides masked), not ocp_qp_residual.hpp's projected ones at an exported point: the
+  // iterate lives in this object's layout, and a second definition of the stopping test would
+  // change where the IPM stops.
   void evaluate_residuals(const OcpQp<dm>& qp) noexcept;
   bool infeasibility_certified(const OcpQp<dm>& qp) const noexcept;
   void build_gradients(const OcpQp<dm>& qp) noexcept;
@@ -114,6 +118,8 @@ class RiccatiIpm {
   double complementarity_after(double alpha) const noexcept;
   bool step_finite() const noexcept;
   void take_step(double alpha) noexcept;
+  bool converged() const noexcept;
+  bool predictor_corrector(const OcpQp<dm>& qp) noexcept;
   void export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) const noexcept;
 
   IpmOptions options_;
@@ -156,4 +162,10 @@ class RiccatiIpm {
 
 }  // namespace ocpgen::qp
 
-#include "ocpgen/qp/riccati_ipm_impl.hpp"
+#include "ocpgen/qp/detail/ipm_factorisation.hpp"
+#include "ocpgen/qp/detail/ipm_newton.hpp"
+#include "ocpgen/qp/detail/ipm_products.hpp"
+#include "ocpgen/qp/detail/ipm_residuals.hpp"
+#include "ocpgen/qp/detail/ipm_setup.hpp"
+#include "ocpgen/qp/detail/ipm_solve.hpp"
+#include "ocpgen/qp/detail/ipm_step.hpp"

@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
-namespace ocpgen::qp::kernel {
+namespace ocpgen::linalg {
 
 // In place: the lower triangle of a becomes L with L L' = a (upper triangle not read).
 // Returns false unless every pivot is positive (a not positive definite, or NaN).
@@ -78,4 +78,4 @@ void cholesky_solve_right(const Eigen::Matrix<double, n, n>& L,
   }
 }
 
-}  // namespace ocpgen::qp::kernel
+}  // namespace ocpgen::linalg

@@ -17,7 +17,7 @@
 #include <limits>
 #include <utility>
 
-namespace ocpgen {
+namespace ocpgen::linalg {
 
 template <int n>
 class FixedLu {
@@ -139,4 +139,9 @@ class FixedLu {
   std::array<int, n * (n - 1) / 2> l_row_{}, u_column_{};
 };
 
+}  // namespace ocpgen::linalg
+
+namespace ocpgen {
+// The integrators name it unqualified.
+using linalg::FixedLu;
 }  // namespace ocpgen

@@ -1,0 +1,148 @@
+#pragma once
+// RiccatiIpm: the data checks, loading the inequalities and the cold or warm start.
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+#include "ocpgen/linalg/all_finite.hpp"
+#include "ocpgen/qp/riccati_ipm.hpp"
+
+namespace ocpgen::qp {
+
+namespace detail {
+template <class V>
+bool indices_in(const V& idx, int n) noexcept {
+  for (int i = 0; i < idx.size(); ++i)
+    if (idx(i) < 0 || idx(i) >= n) return false;
+  return true;
+}
+}  // namespace detail
+
+// Bounds may be infinite but never NaN; everything else must be finite.
+template <Dims dm>
+bool RiccatiIpm<dm>::data_finite(const OcpQp<dm>& qp) noexcept {
+  bool ok = true;
+  for_each_field(qp, [&ok](const FieldTag& tag, const auto& v) {
+    if constexpr (std::is_floating_point_v<typename std::decay_t<decltype(v)>::Scalar>) {
+      if (tag.role == FieldRole::data) ok = ok && linalg::all_finite(v);
+      if (tag.role == FieldRole::bound) ok = ok && linalg::no_nan(v);
+    }
+  });
+  return ok;
+}
+
+template <Dims dm>
+void RiccatiIpm<dm>::make_safe(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexcept {
+  bool finite = linalg::all_finite(sol.pi[0]);
+  for (int k = 0; k <= N; ++k) finite = finite && linalg::all_finite(sol.x[k]);
+  for (int k = 0; k < N; ++k)
+    finite = finite && linalg::all_finite(sol.u[k]) && linalg::all_finite(sol.pi[k]);
+  if (finite && std::isfinite(sol.objective)) return;
+  for_each_field(sol, [](const FieldTag&, auto& v) { v.setZero(); });
+  if (linalg::all_finite(qp.x0))
+    for (auto& x : sol.x) x = qp.x0;
+  sol.objective = 0.0;
+}
+
+// Every solve starts from zeroed workspace: a failed call (inf or NaN in a step, a stale second-order
+// term) must leave nothing that the next call could read.
+template <Dims dm>
+void RiccatiIpm<dm>::clear_workspace() noexcept {
+  for (auto* a : {&x_, &p_, &dx_}) for (auto& v : *a) v.setZero();
+  for (auto* a : {&pi_, &e_, &pi_new_}) for (auto& v : *a) v.setZero();
+  for (auto* a : {&u_, &kff_, &du_}) for (auto& v : *a) v.setZero();
+  for (auto* a : {&f0_, &g_}) for (auto& v : *a) v.setZero();
+  f0N_.setZero();
+  gN_.setZero();
+  for (auto& m : P_) m.setZero();
+  for (auto& m : Kt_) m.setZero();
+  for (auto& m : Lr_) m.setIdentity();
+  for (auto& in : ineq_) in.clear_workspace();
+  ineqN_.clear_workspace();
+}
+
+template <Dims dm>
+bool RiccatiIpm<dm>::load(const OcpQp<dm>& qp) noexcept {
+  bool consistent = true;
+  for (int k = 0; k < N; ++k) {
+    VecC lower, upper, present = VecC::Ones();
+    lower << qp.lbx[k], qp.lbu[k], qp.lg[k];
+    upper << qp.ubx[k], qp.ubu[k], qp.ug[k];
+    if (k == 0) present.template head<dm.nbx>().setZero();
+    consistent = consistent && (k == 0 || detail::indices_in(qp.idxbx[k], nx)) &&
+                 detail::indices_in(qp.idxbu[k], nu) && detail::indices_in(qp.idxs[k], dm.ng);
+    if (!consistent) return false;
+    consistent = ineq_[k].load(lower, upper, present, dm.nbx + dm.nbu, qp.idxs[k], qp.Zl[k],
+                               qp.Zu[k], qp.zl[k], qp.zu[k]) &&
+                 consistent;
+  }
+  VecCN lower, upper;
+  lower << qp.lbx[N], qp.lgN;
+  upper << qp.ubx[N], qp.ugN;
+  if (!detail::indices_in(qp.idxbx[N], nx) || !detail::indices_in(qp.idxsN, dm.ngN)) return false;
+  consistent = ineqN_.load(lower, upper, VecCN::Ones(), dm.nbx, qp.idxsN, qp.ZlN, qp.ZuN, qp.zlN,
+                           qp.zuN) &&
+               consistent;
+  n_ineq_ = ineqN_.count();
+  for (int k = 0; k < N; ++k) n_ineq_ += ineq_[k].count();
+  data_size_ = std::max({1.0, qp.x0.cwiseAbs().maxCoeff(), ineqN_.bound_max()});
+  for (int k = 0; k < N; ++k)
+    data_size_ = std::max({data_size_, qp.b[k].cwiseAbs().maxCoeff(), ineq_[k].bound_max()});
+  return consistent;
+}
+
+template <Dims dm>
+double RiccatiIpm<dm>::linear_cost_scale(const OcpQp<dm>& qp) const noexcept {
+  // slack weights of absent sides (infinite bound) are left out: no multiplier ever sees them
+  double s = qp.q[N].cwiseAbs().maxCoeff();
+  if constexpr (dm.nsN > 0)
+    s = std::max({s, ineqN_.msl.cwiseProduct(qp.zlN).cwiseAbs().maxCoeff(),
+                  ineqN_.msu.cwiseProduct(qp.zuN).cwiseAbs().maxCoeff()});
+  for (int k = 0; k < N; ++k) {
+    s = std::max(s, qp.r[k].cwiseAbs().maxCoeff());
+    if (k > 0) s = std::max(s, qp.q[k].cwiseAbs().maxCoeff());  // q_0 multiplies the fixed x0
+    if constexpr (dm.ns > 0)
+      s = std::max({s, ineq_[k].msl.cwiseProduct(qp.zl[k]).cwiseAbs().maxCoeff(),
+                    ineq_[k].msu.cwiseProduct(qp.zu[k]).cwiseAbs().maxCoeff()});
+  }
+  return s;
+}
+
+
+
+template <Dims dm>
+void RiccatiIpm<dm>::start(const OcpQp<dm>& qp, const OcpQpSolution<dm>& sol) noexcept {
+  x_[0] = qp.x0;
+  if (options_.warm_start) {
+    for (int k = 1; k <= N; ++k) x_[k] = sol.x[k];
+    for (int k = 0; k < N; ++k) {
+      u_[k] = sol.u[k];
+      pi_[k] = sol.pi[k];
+    }
+    const double f = options_.warm_start_floor;
+    for (int k = 0; k < N; ++k) {
+      VecC lam_l, lam_u;
+      lam_l << sol.lam_lbx[k], sol.lam_lbu[k], sol.lam_lg[k];
+      lam_u << sol.lam_ubx[k], sol.lam_ubu[k], sol.lam_ug[k];
+      ineq_[k].warm_start(stage_rows(qp, k, x_[k], u_[k]), lam_l, lam_u, sol.sl[k], sol.su[k],
+                          sol.lam_sl[k], sol.lam_su[k], f);
+    }
+    VecCN lam_l, lam_u;
+    lam_l << sol.lam_lbx[N], sol.lam_lgN;
+    lam_u << sol.lam_ubx[N], sol.lam_ugN;
+    ineqN_.warm_start(terminal_rows(qp, x_[N]), lam_l, lam_u, sol.slN, sol.suN, sol.lam_slN,
+                      sol.lam_suN, f);
+    return;
+  }
+  for (int k = 1; k <= N; ++k) x_[k].setZero();
+  const double mu0 =
+      options_.scale_mu0 ? std::max(options_.mu0, linear_cost_scale(qp)) : options_.mu0;
+  for (int k = 0; k < N; ++k) {
+    u_[k].setZero();
+    pi_[k].setZero();
+    ineq_[k].cold_start(stage_rows(qp, k, x_[k], u_[k]), mu0);
+  }
+  ineqN_.cold_start(terminal_rows(qp, x_[N]), mu0);
+}
+
+}  // namespace ocpgen::qp

@@ -1,0 +1,91 @@
+#pragma once
+// RiccatiIpm::solve: the Mehrotra predictor-corrector loop.
+#include <algorithm>
+
+#include "ocpgen/qp/riccati_ipm.hpp"
+
+namespace ocpgen::qp {
+
+template <Dims dm>
+bool RiccatiIpm<dm>::converged() const noexcept {
+  return stats_.res_stat <= options_.tol_stat * stats_.stat_scale &&
+         stats_.res_eq <= options_.tol_eq && stats_.res_ineq <= options_.tol_ineq &&
+         stats_.res_comp <= options_.tol_comp;
+}
+
+// One iteration from the linearisation point of evaluate_residuals: the affine-scaling predictor,
+// Mehrotra's centring-corrector through the same factorisation, the step. False on a numerical
+// failure (no step taken).
+template <Dims dm>
+bool RiccatiIpm<dm>::predictor_corrector(const OcpQp<dm>& qp) noexcept {
+  for (auto& in : ineq_) in.linearise(0.0, false);
+  ineqN_.linearise(0.0, false);
+  if (!factorise(qp)) return false;
+  solve_newton(qp);
+  if (!step_finite()) return false;
+  const double mu = stats_.mu;
+  const double alpha_aff = std::min(1.0, max_step());
+  const double mu_aff = n_ineq_ > 0.0 ? complementarity_after(alpha_aff) / n_ineq_ : 0.0;
+  const double ratio = mu > 0.0 ? mu_aff / mu : 0.0;
+  // Mehrotra's centring, with a floor: driving mu far below tol_comp only makes lam / t explode
+  // (ill-conditioned Riccati factors) while the stationarity residual has nothing left to gain.
+  const double sigma_mu =
+      std::max(std::clamp(ratio * ratio * ratio, 0.0, 1.0) * mu, 1e-3 * options_.tol_comp);
+  for (auto& in : ineq_) {
+    in.store_second_order_term();
+    in.linearise(sigma_mu, true);
+  }
+  ineqN_.store_second_order_term();
+  ineqN_.linearise(sigma_mu, true);
+  solve_newton(qp);
+  if (!step_finite()) return false;
+  const double tau = options_.fraction_to_boundary;
+  take_step(std::min(1.0, std::max(tau, 1.0 - mu) * max_step()));
+  return true;
+}
+
+template <Dims dm>
+Status RiccatiIpm<dm>::solve(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexcept {
+  stats_ = IpmStats{};
+  auto fail = [&](Status s) {
+    make_safe(qp, sol);
+    stats_.status = s;
+    return s;
+  };
+  clear_workspace();
+  if (!data_finite(qp)) return fail(Status::nonfinite_input);
+  if (!load(qp)) return fail(Status::infeasible);
+  if (options_.warm_start) make_safe(qp, sol);
+  start(qp, sol);
+  Status status = Status::max_iterations;
+  for (int it = 0;; ++it) {
+    evaluate_residuals(qp);
+    stats_.iterations = it;
+    if (converged()) {
+      status = Status::success;
+      break;
+    }
+    if (infeasibility_certified(qp)) {
+      status = Status::infeasible;
+      break;
+    }
+    if (it >= options_.max_iterations) break;
+    if (!predictor_corrector(qp)) {
+      status = Status::numerical_failure;
+      break;
+    }
+    double dual = ineqN_.dual_max();
+    for (const auto& in : ineq_) dual = std::max(dual, in.dual_max());
+    if (dual > options_.infeasibility_dual_bound) {
+      evaluate_residuals(qp);
+      stats_.iterations = it + 1;
+      status = Status::infeasible;
+      break;
+    }
+  }
+  export_solution(qp, sol);
+  stats_.status = status;
+  return status;
+}
+
+}  // namespace ocpgen::qp

@@ -1,0 +1,81 @@
+#pragma once
+// RiccatiIpm: step length, the step itself, and the export of the iterate.
+#include <cmath>
+
+#include "ocpgen/qp/riccati_ipm.hpp"
+
+namespace ocpgen::qp {
+
+template <Dims dm>
+double RiccatiIpm<dm>::max_step() const noexcept {
+  double a = ineqN_.max_step(1e300);
+  for (int k = 0; k < N; ++k) a = ineq_[k].max_step(a);
+  return a;
+}
+
+template <Dims dm>
+double RiccatiIpm<dm>::complementarity_after(double alpha) const noexcept {
+  double s = ineqN_.complementarity_after(alpha);
+  for (int k = 0; k < N; ++k) s += ineq_[k].complementarity_after(alpha);
+  return s;
+}
+
+// One sum instead of a test per component: a NaN or inf anywhere makes it non-finite (a sum that
+// overflows from finite parts is a step of 1e308, a failure as well).
+template <Dims dm>
+bool RiccatiIpm<dm>::step_finite() const noexcept {
+  double s = ineqN_.step_sum();
+  for (int k = 0; k < N; ++k)
+    s += ineq_[k].step_sum() + du_[k].sum() + dx_[k + 1].sum() + pi_new_[k].sum();
+  return std::isfinite(s);
+}
+
+template <Dims dm>
+void RiccatiIpm<dm>::take_step(double alpha) noexcept {
+  for (int k = 0; k < N; ++k) {
+    x_[k + 1] += alpha * dx_[k + 1];
+    u_[k] += alpha * du_[k];
+    pi_[k] += alpha * (pi_new_[k] - pi_[k]);
+    ineq_[k].take_step(alpha);
+  }
+  ineqN_.take_step(alpha);
+}
+
+template <Dims dm>
+void RiccatiIpm<dm>::export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) const noexcept {
+  double obj = 0.0;
+  for (int k = 0; k < N; ++k) {
+    const auto& in = ineq_[k];
+    sol.x[k] = x_[k];
+    sol.u[k] = u_[k];
+    sol.pi[k] = pi_[k];
+    const VecC laml = in.ml.cwiseProduct(in.laml), lamu = in.mu.cwiseProduct(in.lamu);
+    sol.lam_lbx[k] = laml.template head<dm.nbx>();
+    sol.lam_ubx[k] = lamu.template head<dm.nbx>();
+    sol.lam_lbu[k] = laml.template segment<dm.nbu>(dm.nbx);
+    sol.lam_ubu[k] = lamu.template segment<dm.nbu>(dm.nbx);
+    sol.lam_lg[k] = laml.template tail<dm.ng>();
+    sol.lam_ug[k] = lamu.template tail<dm.ng>();
+    sol.sl[k] = in.reported_sl();
+    sol.su[k] = in.reported_su();
+    sol.lam_sl[k] = in.msl.cwiseProduct(in.lamsl);
+    sol.lam_su[k] = in.msu.cwiseProduct(in.lamsu);
+    obj += 0.5 * x_[k].dot(qp.Q[k] * x_[k]) + u_[k].dot(qp.S[k] * x_[k]) +
+           0.5 * u_[k].dot(qp.R[k] * u_[k]) + qp.q[k].dot(x_[k]) + qp.r[k].dot(u_[k]) +
+           in.slack_cost();
+  }
+  sol.x[N] = x_[N];
+  const VecCN laml = ineqN_.ml.cwiseProduct(ineqN_.laml), lamu = ineqN_.mu.cwiseProduct(ineqN_.lamu);
+  sol.lam_lbx[N] = laml.template head<dm.nbx>();
+  sol.lam_ubx[N] = lamu.template head<dm.nbx>();
+  sol.lam_lgN = laml.template tail<dm.ngN>();
+  sol.lam_ugN = lamu.template tail<dm.ngN>();
+  sol.slN = ineqN_.reported_sl();
+  sol.suN = ineqN_.reported_su();
+  sol.lam_slN = ineqN_.msl.cwiseProduct(ineqN_.lamsl);
+  sol.lam_suN = ineqN_.msu.cwiseProduct(ineqN_.lamsu);
+  obj += 0.5 * x_[N].dot(qp.Q[N] * x_[N]) + qp.q[N].dot(x_[N]) + ineqN_.slack_cost();
+  sol.objective = obj;
+}
+
+}  // namespace ocpgen::qp
