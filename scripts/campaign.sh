@@ -22,13 +22,13 @@ while [[ $# -gt 0 ]]; do
     *) echo "campaign.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
-sim=${FLIGHT_SIM:-build/examples/flight/flight_sim}
+sim=${FLIGHT_SIM:-build/apps/flight_sim/flight_sim}
 [[ -x $sim ]] || { echo "campaign.sh: no $sim (build the flight_sim target first)" >&2; exit 2; }
 rm -rf "$out/runs"
 mkdir -p "$out"
 # A failing shard (a crash, not a failing run) stops the campaign (parallel's exit status).
 [[ $scenario == all ]] && scenario=uturn,flip,aileron-failure,obstacles,obstacles-late
 parallel --jobs "$jobs" --halt now,fail=1 --line-buffer \
-  "$sim" --scenario {1} --scenarios-dir examples/scenarios --out "$out" \
+  "$sim" --scenario {1} --scenarios-dir sim/scenarios --out "$out" \
   --runs "$runs" --seed "$seed" --shard {2}/"$shards" ::: ${scenario//,/ } ::: $(seq 1 "$shards")
 /usr/bin/python3 scripts/campaign_report.py "$out" $require

@@ -12,6 +12,6 @@ cmake --build build -j"$(nproc)" --target ocpgen
 # checks that), so the build below only recompiles what the model changed.
 ./build/generator/ocpgen generate models/aircraft.ocp -o generated/aircraft
 cmake --build build -j"$(nproc)" --target flight_sim
-./build/examples/flight/flight_sim --scenario all --scenarios-dir examples/scenarios --out "$out"
+./build/apps/flight_sim/flight_sim --scenario all --scenarios-dir sim/scenarios --out "$out"
 /usr/bin/python3 scripts/plot_scenario.py "$out"/*/
 echo "figures: $out/<scenario>/*.png (and .svg); summary: $out/summary.md and $out/summary.json"

@@ -8,23 +8,23 @@ if(TARGET ocpgen)
   add_dependencies(generated_in_sync_test ocpgen)
 endif()
 
-if(TARGET aircraft_solver_firmware AND TARGET flight_sim_lib)
+if(TARGET aircraft_solver_firmware AND TARGET sim_plant)
   ocpgen_add_test(generated_aircraft_solver_test SOURCES aircraft_solver_test.cpp
-                  LIBS aircraft_solver_firmware flight_sim_lib ocpgen_allocation_counter)
+                  LIBS aircraft_solver_firmware sim_plant ocpgen_allocation_counter)
   target_compile_options(generated_aircraft_solver_test PRIVATE -fno-exceptions -fno-rtti)
 endif()
 
 # Issue 7's closed-loop scenario results (host code: the simulator library throws on bad files).
-if(TARGET aircraft_solver AND TARGET flight_sim_lib)
+if(TARGET aircraft_solver AND TARGET sim_escape)
   ocpgen_add_test(generated_aircraft_scenarios_test SOURCES aircraft_scenarios_test.cpp
-                  LIBS aircraft_solver flight_sim_lib flight_escape)
+                  LIBS aircraft_solver sim_escape)
 endif()
 
 # The README's solver loop (examples/quickstart/firmware_loop.cpp), compiled and flown as printed.
-if(TARGET aircraft_solver AND TARGET flight_sim_lib)
+if(TARGET aircraft_solver AND TARGET sim_plant)
   ocpgen_add_test(generated_quickstart_test
                   SOURCES quickstart_test.cpp ${PROJECT_SOURCE_DIR}/examples/quickstart/firmware_loop.cpp
-                  LIBS aircraft_solver flight_sim_lib)
+                  LIBS aircraft_solver sim_plant)
   target_include_directories(generated_quickstart_test PRIVATE ${PROJECT_SOURCE_DIR}/examples/quickstart)
 endif()
 
@@ -49,7 +49,7 @@ if(TARGET aircraft_solver_firmware AND TARGET ocpgen_test_cartpole)
 endif()
 
 # The run-time fault matrix: every fault's status, an applicable control and the recovery.
-if(TARGET aircraft_solver AND TARGET flight_sim_lib)
+if(TARGET aircraft_solver AND TARGET sim_plant)
   ocpgen_add_test(generated_fault_matrix_test SOURCES fault_matrix_test.cpp fault_cases.cpp
-                  LIBS aircraft_solver flight_sim_lib)
+                  LIBS aircraft_solver sim_plant)
 endif()

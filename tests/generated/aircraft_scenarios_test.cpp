@@ -1,5 +1,5 @@
-// Issue 7's closed-loop results, asserted on the full scenarios of examples/scenarios with the
-// generated aircraft solver behind the simulator's adapter (examples/flight/rti_controller.hpp)
+// Issue 7's closed-loop results, asserted on the full scenarios of sim/scenarios with the
+// generated aircraft solver behind the simulator's adapter (sim/control/aircraft_rti_policy.hpp)
 // and its default remedies: the attitude reference as the first iterate, three SQP iterations
 // before the first real-time iteration and ten when an obstacle appears (docs/rti.md, "Closed
 // loop on the four scenarios"); each scenario file's own weights (envelope slack) apply.
@@ -11,7 +11,7 @@
 
 #include "closed_loop.hpp"
 #include "escape_report.hpp"
-#include "rti_controller.hpp"
+#include "aircraft_rti_policy.hpp"
 #include "scenario_file.hpp"
 #include "summary.hpp"
 
@@ -19,9 +19,9 @@ namespace {
 
 flight::ScenarioSummary fly(const std::string& name) {
   const flight::Scenario scenario =
-      flight::load_scenario(std::string(OCPGEN_SOURCE_DIR) + "/examples/scenarios/" + name + ".scn");
+      flight::load_scenario(std::string(OCPGEN_SOURCE_DIR) + "/sim/scenarios/" + name + ".scn");
   auto solver = std::make_unique<::aircraft::Solver>();
-  flight::RtiController<::aircraft::Solver> controller(*solver, "nmpc");
+  flight::AircraftRtiController controller(*solver, "nmpc");
   const flight::RunRecord run = flight::simulate(scenario, controller);
   flight::WindField wind;
   wind.steady = scenario.wind;

@@ -18,7 +18,7 @@ namespace {
 using ocpgen::Status;
 using State = ::aircraft::Solver::State;
 using Control = ::aircraft::Solver::Control;
-namespace idx = flight::idx;
+using idx = flight::StateIndex;
 
 static_assert(ocpgen::OcpModel<::aircraft::Model>);
 static_assert(::aircraft::Model::nx == 22 && ::aircraft::Model::nu == 4 && ::aircraft::Model::N == 20);

@@ -187,10 +187,10 @@ const flight::Trim& trim() {
 
 std::unique_ptr<Solver> trimmed_solver() {
   auto solver = std::make_unique<Solver>();
-  const double speed = trim().state[flight::idx::v];
+  const double speed = trim().state[flight::StateIndex::v];
   for (int k = 0; k <= N; ++k) {
     State x = trim().state;
-    x[flight::idx::p] = speed * ::aircraft::Model::dt * k;
+    x[flight::StateIndex::p] = speed * ::aircraft::Model::dt * k;
     solver->set_x_ref(k, x);
     solver->set_state_guess(k, x);
     if (k < N) solver->set_control_guess(k, trim().control);
@@ -202,12 +202,12 @@ State perturbed_trim() {
   State x = trim().state;
   const double c = std::cos(10.0 * M_PI / 180.0), s = std::sin(10.0 * M_PI / 180.0);
   for (int i = 0; i < 3; ++i) {
-    const double e2 = x[flight::idx::e2 + i], e3 = x[flight::idx::e3 + i];
-    x[flight::idx::e2 + i] = c * e2 + s * e3;
-    x[flight::idx::e3 + i] = -s * e2 + c * e3;
+    const double e2 = x[flight::StateIndex::e2 + i], e3 = x[flight::StateIndex::e3 + i];
+    x[flight::StateIndex::e2 + i] = c * e2 + s * e3;
+    x[flight::StateIndex::e3 + i] = -s * e2 + c * e3;
   }
-  x[flight::idx::v] += 2.0;
-  x[flight::idx::omega + 1] = 0.05;
+  x[flight::StateIndex::v] += 2.0;
+  x[flight::StateIndex::omega + 1] = 0.05;
   return x;
 }
 
@@ -222,7 +222,7 @@ void closed_loop_step(Solver& solver, State& x, double& t) {
   solver.shift();
   for (int k = 0; k <= N; ++k) {
     State r = solver.x_ref(k);
-    r[flight::idx::p] += trim().state[flight::idx::v] * dt;
+    r[flight::StateIndex::p] += trim().state[flight::StateIndex::v] * dt;
     solver.set_x_ref(k, r);
   }
 }

@@ -21,7 +21,7 @@ namespace {
 
 using State = aircraft::Solver::State;
 using Control = aircraft::Solver::Control;
-namespace idx = flight::idx;
+using idx = flight::StateIndex;
 constexpr double dt = aircraft::Model::dt;
 
 // The simulated board: the plant flown with the last applied control, a straight-and-level

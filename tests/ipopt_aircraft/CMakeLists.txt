@@ -1,9 +1,9 @@
 # The acceptance tests for correctness (issue 6): the generated solvers' full SQP against the Ipopt
 # reference on the same NLP, and Ipopt's derivative checker on it. The aircraft uses the committed
 # generated/aircraft and the simulator's runtime data; the cart-pole is generated at build time.
-if(TARGET aircraft_solver AND TARGET flight_sim_lib)
+if(TARGET aircraft_solver AND TARGET sim_run)
   ocpgen_add_test(ipopt_aircraft_test SOURCES aircraft_agreement_test.cpp
-                  LIBS aircraft_solver flight_sim_lib ocpgen_reference)
+                  LIBS aircraft_solver sim_run ocpgen_reference)
 endif()
 
 if(TARGET ocpgen_test_cartpole)

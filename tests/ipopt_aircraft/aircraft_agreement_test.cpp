@@ -1,7 +1,7 @@
 // The project's acceptance tests for correctness on the aircraft (issue 6): Ipopt's derivative
 // checker accepts the exact first derivatives of the aircraft NLP, and the generated solver's full
 // SQP converges to Ipopt's optimum in four situations of docs/spec/scenarios.md, with the runtime
-// data the simulator gives the controller (examples/flight/runtime_data.hpp): straight flight from
+// data the simulator gives the controller (sim/control/runtime_data.hpp): straight flight from
 // a perturbed trim, the U-turn (envelope rows beyond their backed-off limits), an obstacle on the
 // path, and the aileron failure (du_max[0] down to 0.5 deg/s in a steep turn).
 #include <gtest/gtest.h>
@@ -15,7 +15,7 @@
 #include "closed_loop.hpp"
 #include "hessian_agreement.hpp"
 #include "ocpgen_reference/converged_integration.hpp"
-#include "rti_controller.hpp"
+#include "aircraft_rti_policy.hpp"
 #include "runtime_data.hpp"
 #include "scenario_file.hpp"
 #include "trim.hpp"
@@ -25,19 +25,19 @@ namespace {
 using Model = ::aircraft::Model;
 using State = std::array<double, Model::nx>;
 namespace ref = ocpgen::reference;
-namespace idx = flight::idx;
+using idx = flight::StateIndex;
 using agreement::Standing;
 
 // Row numbers of h in models/aircraft.ocp's order.
 constexpr int first_envelope_row = 1, envelope_rows = 7, first_obstacle_row = 8;
 
 flight::Scenario load(const std::string& name) {
-  return flight::load_scenario(std::string(OCPGEN_SOURCE_DIR) + "/examples/scenarios/" + name + ".scn");
+  return flight::load_scenario(std::string(OCPGEN_SOURCE_DIR) + "/sim/scenarios/" + name + ".scn");
 }
 
 // The simulator's runtime data for `now` (node k at now + k dt), and the same data written into
 // the parameter vectors exactly as its RTI controller writes them into the generated solver
-// (examples/flight/rti_controller.hpp).
+// (sim/control/rti_controller.hpp).
 struct RuntimeData {
   flight::Horizon horizon;
   ref::Parameters<Model> p;
@@ -287,14 +287,14 @@ TEST_F(AircraftAgainstIpopt, StraightFlightFromAPerturbedTrim) {
 }
 
 // `now` seconds into the U-turn flown in closed loop by the generated RTI controller
-// (examples/flight): the measured state, the runtime data of that instant and the controller's
+// (sim/): the measured state, the runtime data of that instant and the controller's
 // shifted plan as the guess. (From the arc's banked reference as the guess, a state no trajectory
 // passes through at that speed, the full SQP stops with a QP numerical failure after 4
 // iterations at KKT 2.5e4.)
 Case uturn_case(double now) {
   const flight::Scenario uturn = load("uturn");
   auto solver = std::make_unique<::aircraft::Solver>();
-  flight::RtiController<::aircraft::Solver> rti(*solver, "nmpc");
+  flight::AircraftRtiController rti(*solver, "nmpc");
   flight::SimulationOptions options;
   options.duration = now;
   const flight::RunRecord run = flight::simulate(uturn, rti, options);
@@ -342,7 +342,7 @@ State trim_at_200m(const flight::Trim& trim) {
 
 // The flown guess with each node's position inside an active inflated ball moved sideways (+y,
 // away from the second ball) to the ball's surface, as the RTI controller's obstacle event does
-// (rti_controller.hpp). From the straight guess the Gauss-Newton SQP, whose Hessian lacks the
+// (aircraft_rti_policy.hpp). From the straight guess the Gauss-Newton SQP, whose Hessian lacks the
 // ball rows' curvature (multipliers up to W_obs_l1 = 1e4), converges towards the stationary point
 // of flying straight at the ball (measured: f = 10257.8, KKT 5e-6, then leaving it with steps of
 // 1e-3), while Ipopt's Hessian has that curvature and turns off it (f = 10199.4).
@@ -351,7 +351,7 @@ ref::Guess<Model> cleared_guess(ref::Guess<Model> g, const RuntimeData& data) {
     const flight::NodeData& d = data.horizon[k];
     for (int j = 0; j < flight::max_obstacles; ++j) {
       if (d.obstacle_active[j] < 0.5) continue;
-      const double R = (1.0 + flight::aircraft::eps_obstacle) * d.obstacle_radius[j];
+      const double R = (1.0 + flight::airframe::eps_obstacle) * d.obstacle_radius[j];
       const double* c = &d.obstacle_center[3 * j];
       const double ax = g.x[k][idx::p] - c[0], az = g.x[k][idx::p + 2] - c[2];
       const double ay = g.x[k][idx::p + 1] - c[1];

@@ -1,12 +1,12 @@
-# The scenario simulator's library and program (examples/flight); absent when examples are off.
-if(TARGET flight_sim_lib)
+# The simulator's parts (sim/) and its program (apps/flight_sim); absent when the simulator is off.
+if(TARGET sim_campaign)
   find_package(nlohmann_json 3 REQUIRED)  # the CLI tests read the reports back
   ocpgen_add_test(sim_tests
     SOURCES trim_test.cpp plant_test.cpp reference_test.cpp schedules_test.cpp
             scenario_file_test.cpp summary_test.cpp closed_loop_test.cpp obstacle_reach_test.cpp
-    LIBS flight_sim_lib)
-  ocpgen_add_test(campaign_draw_test SOURCES campaign_draw_test.cpp LIBS flight_campaign)
-  ocpgen_add_test(best_escape_test SOURCES best_escape_test.cpp LIBS flight_escape)
+    LIBS sim_report)
+  ocpgen_add_test(campaign_draw_test SOURCES campaign_draw_test.cpp LIBS sim_campaign)
+  ocpgen_add_test(best_escape_test SOURCES best_escape_test.cpp LIBS sim_escape)
   ocpgen_add_test(flight_sim_cli_test SOURCES flight_sim_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
   add_dependencies(flight_sim_cli_test flight_sim)  # the test runs the program
   ocpgen_add_test(flight_campaign_cli_test SOURCES flight_campaign_cli_test.cpp
@@ -22,7 +22,7 @@ if(TARGET flight_sim_lib)
                      --scenario ${campaign} --out ${PROJECT_BINARY_DIR}/campaign-smoke-${campaign}
                      --require-complete)
     set_tests_properties(flight_campaign_smoke_${campaign} PROPERTIES TIMEOUT 1200
-                         ENVIRONMENT FLIGHT_SIM=${PROJECT_BINARY_DIR}/examples/flight/flight_sim)
+                         ENVIRONMENT FLIGHT_SIM=$<TARGET_FILE:flight_sim>)
   endforeach()
   set_tests_properties(flight_campaign_smoke_all PROPERTIES LABELS campaign)
 endif()

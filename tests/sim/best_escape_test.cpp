@@ -18,7 +18,7 @@ namespace {
 EscapeProblem from_reveal(double reveal) {
   EscapeProblem p;
   p.x0 = wings_level_trim(50.0).state;
-  p.x0[idx::p] = 50.0 * reveal;  // the trim flown to the reveal
+  p.x0[StateIndex::p] = 50.0 * reveal;  // the trim flown to the reveal
   p.centre = {300.0, 0.0, 0.0};
   p.radius = 25.0;
   return p;

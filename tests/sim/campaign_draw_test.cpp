@@ -72,20 +72,20 @@ TEST(MeasurementNoise, HasTheStatedSigmasAndKeepsTheAttitudeARotation) {
   double p2 = 0.0, v2 = 0.0, w2 = 0.0, angle2 = 0.0, worst_orthonormality = 0.0;
   for (int k = 0; k < n; ++k) {
     const State y = noise.measure(x);
-    p2 += std::pow(y[idx::p] - x[idx::p], 2);
-    v2 += std::pow(y[idx::v + 1] - x[idx::v + 1], 2);
-    w2 += std::pow(y[idx::omega + 2] - x[idx::omega + 2], 2);
+    p2 += std::pow(y[StateIndex::p] - x[StateIndex::p], 2);
+    v2 += std::pow(y[StateIndex::v + 1] - x[StateIndex::v + 1], 2);
+    w2 += std::pow(y[StateIndex::omega + 2] - x[StateIndex::omega + 2], 2);
     Eigen::Matrix3d R, Rm;
     for (int j = 0; j < 3; ++j)
-      for (int i = 0; i < 3; ++i) R(i, j) = x[idx::e1 + 3 * j + i], Rm(i, j) = y[idx::e1 + 3 * j + i];
+      for (int i = 0; i < 3; ++i) R(i, j) = x[StateIndex::e1 + 3 * j + i], Rm(i, j) = y[StateIndex::e1 + 3 * j + i];
     worst_orthonormality = std::max(worst_orthonormality, (Rm.transpose() * Rm - Eigen::Matrix3d::Identity()).norm());
     angle2 += std::pow(Eigen::AngleAxisd(R.transpose() * Rm).angle(), 2);
-    EXPECT_EQ(y[idx::u2], x[idx::u2]);
+    EXPECT_EQ(y[StateIndex::u2], x[StateIndex::u2]);
   }
   EXPECT_NEAR(std::sqrt(p2 / n), 0.5, 0.02);
   EXPECT_NEAR(std::sqrt(v2 / n), 0.2, 0.01);
-  EXPECT_NEAR(std::sqrt(w2 / n), 0.5 * aircraft::deg, 0.02 * aircraft::deg);
-  EXPECT_NEAR(std::sqrt(angle2 / n), std::sqrt(3.0) * 0.5 * aircraft::deg, 0.03 * aircraft::deg);
+  EXPECT_NEAR(std::sqrt(w2 / n), 0.5 * airframe::deg, 0.02 * airframe::deg);
+  EXPECT_NEAR(std::sqrt(angle2 / n), std::sqrt(3.0) * 0.5 * airframe::deg, 0.03 * airframe::deg);
   EXPECT_LT(worst_orthonormality, 1e-13);
 }
 

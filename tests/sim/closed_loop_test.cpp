@@ -16,7 +16,7 @@ namespace flight {
 namespace {
 
 Scenario load(const std::string& name) {
-  return load_scenario(std::string(OCPGEN_SOURCE_DIR) + "/examples/scenarios/" + name + ".scn");
+  return load_scenario(std::string(OCPGEN_SOURCE_DIR) + "/sim/scenarios/" + name + ".scn");
 }
 
 TEST(ClosedLoop, HoldingTrimStaysOnAStraightReference) {
@@ -32,7 +32,7 @@ TEST(ClosedLoop, HoldingTrimStaysOnAStraightReference) {
   const ScenarioSummary summary = summarize(s, run);
   ASSERT_TRUE(summary.rms_position_error);
   EXPECT_LT(*summary.rms_position_error, 1e-6);
-  EXPECT_NEAR(run.samples.back().x[idx::p], 150.0, 1e-6);
+  EXPECT_NEAR(run.samples.back().x[StateIndex::p], 150.0, 1e-6);
 }
 
 // Records what the loop hands to the controller.
@@ -44,7 +44,7 @@ class RecordingController final : public Controller {
     states.push_back(x);
     horizons.push_back(horizon);
     ControlResult r;
-    r.u = {0.0, 0.0, 0.0, x[idx::u4]};
+    r.u = {0.0, 0.0, 0.0, x[StateIndex::u4]};
     r.status = t >= 1.0 ? 1 : 0;
     return r;
   }
@@ -82,7 +82,7 @@ class NanController final : public Controller {
   std::string name() const override { return "nan"; }
   ControlResult control(double t, const State& x, const Horizon&) override {
     ControlResult r;
-    r.u = {t >= 1.0 ? std::nan("") : 0.0, 0.0, 0.0, x[idx::u4]};
+    r.u = {t >= 1.0 ? std::nan("") : 0.0, 0.0, 0.0, x[StateIndex::u4]};
     return r;
   }
 };

@@ -6,8 +6,8 @@
 
 namespace flight_sim_program {
 
-inline const std::string program = std::string(OCPGEN_BINARY_DIR) + "/examples/flight/flight_sim";
-inline const std::string scenarios = std::string(OCPGEN_SOURCE_DIR) + "/examples/scenarios";
+inline const std::string program = std::string(OCPGEN_BINARY_DIR) + "/apps/flight_sim/flight_sim";
+inline const std::string scenarios = std::string(OCPGEN_SOURCE_DIR) + "/sim/scenarios";
 
 // flight_sim's exit status with these arguments (its output discarded), -1 if it did not exit.
 inline int run(const std::string& arguments) {

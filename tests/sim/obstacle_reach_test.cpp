@@ -25,12 +25,12 @@ double reach(const Control& u) {
   const AircraftPlant plant({1e-8, 1e-8, {}, {}});
   const RateBound nominal = [](double) { return Vec3{10.0, 10.0, 10.0}; };
   State x = wings_level_trim(50.0).state;
-  x[idx::p] = 50.0 * reveal;  // the trim flown to the reveal
+  x[StateIndex::p] = 50.0 * reveal;  // the trim flown to the reveal
   double ratio = 1e9;
   for (int j = 0; j < 80; ++j) {
     x = plant.advance(x, u, reveal + 0.05 * j, 0.05, nominal);
-    const double dx = x[idx::p] - centre[0], dy = x[idx::p + 1] - centre[1],
-                 dz = x[idx::p + 2] - centre[2];
+    const double dx = x[StateIndex::p] - centre[0], dy = x[StateIndex::p + 1] - centre[1],
+                 dz = x[StateIndex::p + 2] - centre[2];
     ratio = std::min(ratio, std::sqrt(dx * dx + dy * dy + dz * dz) / radius);
   }
   return ratio;

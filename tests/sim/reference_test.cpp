@@ -12,7 +12,7 @@ namespace flight {
 namespace {
 
 Scenario load(const std::string& name) {
-  return load_scenario(std::string(OCPGEN_SOURCE_DIR) + "/examples/scenarios/" + name + ".scn");
+  return load_scenario(std::string(OCPGEN_SOURCE_DIR) + "/sim/scenarios/" + name + ".scn");
 }
 
 double distance(const Vec3& a, const Vec3& b) {
@@ -24,9 +24,9 @@ double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[
 // The load factor |L| / g the attitude reference asks for at t.
 double load_factor(const Path& path, double t) {
   const PathPoint p = path.at(t);
-  const Vec3 a{p.acceleration[0], p.acceleration[1], p.acceleration[2] + aircraft::g};
+  const Vec3 a{p.acceleration[0], p.acceleration[1], p.acceleration[2] + airframe::g};
   const double along = dot(a, p.velocity) / std::sqrt(dot(p.velocity, p.velocity));
-  return std::sqrt(dot(a, a) - along * along) / aircraft::g;
+  return std::sqrt(dot(a, a) - along * along) / airframe::g;
 }
 
 class ScenarioReference : public testing::TestWithParam<std::string> {};
@@ -101,16 +101,16 @@ TEST(FlipReference, LoopsOverTheTopInvertedNeedingAbout5Point6G) {
 TEST(AileronFailureReference, CirclesLeftAndThenFliesLevel) {
   const Scenario s = load("aileron-failure");
   EXPECT_LT(distance(s.path.segments()[0].centre, {0, 150, 0}), 1e-9);
-  const double lap = 2.0 * aircraft::pi * 150.0 / 50.0;
+  const double lap = 2.0 * airframe::pi * 150.0 / 50.0;
   EXPECT_LT(distance(s.path.at(lap).position, {0, 0, 0}),
             1e-9);  // the open-ended arc keeps circling
   ASSERT_TRUE(s.level_flight);
   const State level = level_flight_reference(s.path.at(20.0), s.level_flight->altitude);
-  EXPECT_EQ(level[idx::e3 + 2], 1.0);
-  EXPECT_EQ(level[idx::e1 + 2], 0.0);
-  EXPECT_EQ(level[idx::e2 + 2], 0.0);
-  EXPECT_EQ(level[idx::p + 2], 0.0);
-  EXPECT_EQ(level[idx::v + 2], 0.0);
+  EXPECT_EQ(level[StateIndex::e3 + 2], 1.0);
+  EXPECT_EQ(level[StateIndex::e1 + 2], 0.0);
+  EXPECT_EQ(level[StateIndex::e2 + 2], 0.0);
+  EXPECT_EQ(level[StateIndex::p + 2], 0.0);
+  EXPECT_EQ(level[StateIndex::v + 2], 0.0);
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ const std::string header = "name x\nduration 10\nairspeed 50\n";  // lines 1-3
 TEST(ScenarioFile, TheFiveScenariosLoad) {
   for (const std::string name : {"uturn", "flip", "aileron-failure", "obstacles", "obstacles-late"}) {
     const Scenario s =
-        load_scenario(std::string(OCPGEN_SOURCE_DIR) + "/examples/scenarios/" + name + ".scn");
+        load_scenario(std::string(OCPGEN_SOURCE_DIR) + "/sim/scenarios/" + name + ".scn");
     EXPECT_EQ(s.name, name);
     EXPECT_FALSE(s.description.empty());
     EXPECT_FALSE(s.checks.empty());

@@ -34,15 +34,15 @@ TEST(PositionWeights, DropAtTheRevealAndReturnLinearlyOnceTheObstaclesArePassed)
   PositionWeightSchedule w(PositionWeightsOff{3.5, 445.0, 3.0});
   EXPECT_EQ(w.factor(3.0, 8.0), 1.0);  // before the reveal nothing is known
   State x{};
-  x[idx::p] = 200.0;
+  x[StateIndex::p] = 200.0;
   w.observe(4.0, x);
   EXPECT_EQ(w.factor(4.0, 14.0), 0.0);
-  x[idx::p] = 450.0;
+  x[StateIndex::p] = 450.0;
   w.observe(9.0, x);  // passes x = 445 m at t = 9 s
   EXPECT_EQ(w.factor(9.0, 9.0), 0.0);
   EXPECT_NEAR(w.factor(9.0, 10.5), 0.5, 1e-12);
   EXPECT_EQ(w.factor(9.0, 12.0), 1.0);
-  x[idx::p] = 600.0;
+  x[StateIndex::p] = 600.0;
   w.observe(12.0, x);  // a later observation does not restart the restore
   EXPECT_EQ(w.factor(12.0, 12.0), 1.0);
 }
@@ -68,12 +68,12 @@ TEST(RuntimeData, LevelFlightFreesTheHeading) {
   const NodeData level = data.node(8.0, 12.0);
   const State q = nominal_Q();
   EXPECT_EQ(circling.Q, q);
-  EXPECT_LT(circling.x_ref[idx::e3 + 2], 0.6);  // banked into the circle
-  EXPECT_EQ(level.x_ref[idx::e3 + 2], 1.0);
-  for (int i : {idx::p, idx::p + 1, idx::v, idx::v + 1, idx::e1, idx::e1 + 1, idx::e2, idx::e2 + 1})
+  EXPECT_LT(circling.x_ref[StateIndex::e3 + 2], 0.6);  // banked into the circle
+  EXPECT_EQ(level.x_ref[StateIndex::e3 + 2], 1.0);
+  for (int i : {StateIndex::p, StateIndex::p + 1, StateIndex::v, StateIndex::v + 1, StateIndex::e1, StateIndex::e1 + 1, StateIndex::e2, StateIndex::e2 + 1})
     EXPECT_EQ(level.Q[i], 0.0) << "state " << i;
-  for (int i : {idx::p + 2, idx::v + 2, idx::e1 + 2, idx::e2 + 2, idx::e3, idx::e3 + 1, idx::e3 + 2,
-                idx::omega})
+  for (int i : {StateIndex::p + 2, StateIndex::v + 2, StateIndex::e1 + 2, StateIndex::e2 + 2, StateIndex::e3, StateIndex::e3 + 1, StateIndex::e3 + 2,
+                StateIndex::omega})
     EXPECT_EQ(level.Q[i], q[i]) << "state " << i;
   EXPECT_EQ(level.Q_N, level.Q);
 }
@@ -97,16 +97,16 @@ TEST(RuntimeData, ObstaclesAppearAtTheirRevealTogetherWithTheWeightDrop) {
   const RuntimeData data(s);
   const NodeData early = data.node(3.0, 4.0);
   EXPECT_EQ(early.obstacle_active[0], 0.0);
-  EXPECT_EQ(early.Q[idx::p], 0.1);
+  EXPECT_EQ(early.Q[StateIndex::p], 0.1);
   const NodeData revealed = data.node(3.5, 4.0);
   EXPECT_EQ(revealed.obstacle_active, (std::array<double, max_obstacles>{1, 1, 0}));
   EXPECT_EQ(revealed.obstacle_center[3], 420.0);  // column 1 of the 3 x NO matrix
   EXPECT_EQ(revealed.obstacle_center[4], -20.0);
   EXPECT_EQ(revealed.obstacle_center[5], 10.0);
   EXPECT_EQ(revealed.obstacle_radius[1], 25.0);
-  EXPECT_EQ(revealed.Q[idx::p], 0.0);
-  EXPECT_EQ(revealed.Q[idx::p + 2], 0.0);
-  EXPECT_EQ(revealed.Q[idx::v], 1.0);  // only the position weights drop
+  EXPECT_EQ(revealed.Q[StateIndex::p], 0.0);
+  EXPECT_EQ(revealed.Q[StateIndex::p + 2], 0.0);
+  EXPECT_EQ(revealed.Q[StateIndex::v], 1.0);  // only the position weights drop
   ASSERT_TRUE(revealed.Qbeta);
   EXPECT_EQ(*revealed.Qbeta, 2.0);
   // The file's slack weights go to every row of their family at every node.

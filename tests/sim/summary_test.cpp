@@ -28,12 +28,12 @@ RunRecord straight_run(int samples, const std::string& name = "synthetic") {
     PlantSample p{};
     p.t = i;
     p.step = i;
-    p.x[idx::p] = 50.0 * i;
-    p.x[idx::p + 2] = 3.0;
-    p.x[idx::v] = 50.0;
-    p.x[idx::e1] = 1.0, p.x[idx::e2 + 1] = 1.0, p.x[idx::e3 + 2] = 1.0;
+    p.x[StateIndex::p] = 50.0 * i;
+    p.x[StateIndex::p + 2] = 3.0;
+    p.x[StateIndex::v] = 50.0;
+    p.x[StateIndex::e1] = 1.0, p.x[StateIndex::e2 + 1] = 1.0, p.x[StateIndex::e3 + 2] = 1.0;
     p.x_ref = p.x;
-    p.x_ref[idx::p + 2] = 0.0;
+    p.x_ref[StateIndex::p + 2] = 0.0;
     p.position_weight = 1.0;
     p.envelope = {0.4, 50.0, 6e4, 0.0};
     run.samples.push_back(p);
@@ -62,10 +62,10 @@ TEST(Summary, EnvelopeRatiosUseTheWorstRowOfEachQuantity) {
 TEST(Summary, RmsPositionErrorCountsOnlySamplesWithFullPositionWeights) {
   RunRecord run = straight_run(6);
   run.samples[1].position_weight = 0.0;
-  run.samples[1].x[idx::p + 1] = 100.0;  // far off while the weights are off: not counted
+  run.samples[1].x[StateIndex::p + 1] = 100.0;  // far off while the weights are off: not counted
   run.samples[2].position_weight = 0.5;
-  run.samples[2].x[idx::p + 1] = 100.0;
-  run.samples[4].x[idx::p + 1] = 4.0;  // 5 m off here
+  run.samples[2].x[StateIndex::p + 1] = 100.0;
+  run.samples[4].x[StateIndex::p + 1] = 4.0;  // 5 m off here
   const ScenarioSummary s = summarize(parse("name s\nduration 5\nairspeed 50\nline\n"), run);
   ASSERT_TRUE(s.rms_position_error);
   EXPECT_NEAR(*s.rms_position_error, std::sqrt((3 * 9.0 + 25.0) / 4.0), 1e-12);
@@ -89,10 +89,10 @@ TEST(Summary, FailureFiguresAltitudeLostAndTimeToWingsLevel) {
   RunRecord run = straight_run(21);
   for (PlantSample& p : run.samples) {
     // Banked 60 deg until t = 12 s; the altitude sags by 40 m between the failure and t = 15 s.
-    const double bank = p.t < 12 ? 60.0 * aircraft::deg : 0.0;
-    p.x[idx::e3 + 1] = -std::sin(bank);
-    p.x[idx::e3 + 2] = std::cos(bank);
-    p.x[idx::p + 2] = p.t <= 5 ? 0.0 : -40.0 * std::min(1.0, (p.t - 5.0) / 10.0);
+    const double bank = p.t < 12 ? 60.0 * airframe::deg : 0.0;
+    p.x[StateIndex::e3 + 1] = -std::sin(bank);
+    p.x[StateIndex::e3 + 2] = std::cos(bank);
+    p.x[StateIndex::p + 2] = p.t <= 5 ? 0.0 : -40.0 * std::min(1.0, (p.t - 5.0) / 10.0);
   }
   const Scenario sc = parse(
       "name s\nduration 20\nairspeed 50\nline\nfailure aileron 5\n"

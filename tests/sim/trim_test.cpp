@@ -27,7 +27,7 @@ TEST(Trim, MatchesTheSpecTableToItsPrintedDigits) {
   for (const TrimRow& row : trim_table) {
     SCOPED_TRACE(row.airspeed);
     const Trim t = wings_level_trim(row.airspeed);
-    EXPECT_NEAR(t.pitch / aircraft::deg, row.alpha_deg, 0.005);
+    EXPECT_NEAR(t.pitch / airframe::deg, row.alpha_deg, 0.005);
     EXPECT_NEAR(t.elevator, row.elevator_deg, 0.005);
     EXPECT_NEAR(t.thrust, row.thrust, 0.0005);
     EXPECT_NEAR(t.CL, row.CL, 0.0005);
@@ -37,8 +37,8 @@ TEST(Trim, MatchesTheSpecTableToItsPrintedDigits) {
 TEST(Trim, IsAnEquilibriumOfEveryStateButPosition) {
   const Trim t = wings_level_trim(50.0);
   const State dx = derivative(t.state, {0, 0, 0}, t.control[3], {0, 0, 0});
-  EXPECT_NEAR(dx[idx::p], 50.0, 1e-12);  // flies along +x at the trim speed
-  for (int i = idx::v; i < nx; ++i) EXPECT_NEAR(dx[i], 0.0, 1e-9) << "state " << i;
+  EXPECT_NEAR(dx[StateIndex::p], 50.0, 1e-12);  // flies along +x at the trim speed
+  for (int i = StateIndex::v; i < nx; ++i) EXPECT_NEAR(dx[i], 0.0, 1e-9) << "state " << i;
 }
 
 TEST(Trim, BodyAxesAreOrthonormal) {
@@ -47,9 +47,9 @@ TEST(Trim, BodyAxesAreOrthonormal) {
   const auto dot = [&](int a, int b) {
     return x[a] * x[b] + x[a + 1] * x[b + 1] + x[a + 2] * x[b + 2];
   };
-  EXPECT_NEAR(dot(idx::e1, idx::e1), 1.0, 1e-15);
-  EXPECT_NEAR(dot(idx::e3, idx::e3), 1.0, 1e-15);
-  EXPECT_NEAR(dot(idx::e1, idx::e3), 0.0, 1e-15);
+  EXPECT_NEAR(dot(StateIndex::e1, StateIndex::e1), 1.0, 1e-15);
+  EXPECT_NEAR(dot(StateIndex::e3, StateIndex::e3), 1.0, 1e-15);
+  EXPECT_NEAR(dot(StateIndex::e1, StateIndex::e3), 0.0, 1e-15);
   EXPECT_NEAR(std::tan(t.pitch), t.alpha, 1e-15);
 }
 

@@ -1,0 +1,7 @@
+# The generated aircraft solver as a Controller: the build's one heavy unit (~1 min), compiled once
+# and linked by both programs of apps/, with the solver built for this machine (NativeArch.cmake).
+add_library(sim_nmpc STATIC nmpc_controller.cpp)
+target_include_directories(sim_nmpc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sim_nmpc PUBLIC sim_control aircraft_solver_native)
+ocpgen_warnings(sim_nmpc)
+ocpgen_native_arch(sim_nmpc)
