@@ -43,6 +43,57 @@ int fly_campaigns(const std::vector<std::string>& names, const flight::ScenarioC
   return 0;
 }
 
+// One run of the scenario, its files written under <out>/<scenario>/, and its summary.
+flight::ScenarioSummary fly_one(const flight::Scenario& sc, flight::Controller& controller,
+                                flight::SimulationOptions options, const std::filesystem::path& out,
+                                const std::string& position) {
+  // One line updated in place on a terminal; a line per quarter of the run in a log.
+  const bool terminal = isatty(fileno(stderr));
+  int quarters_shown = 0;
+  options.progress = [&](double t, double total) {
+    if (terminal) {
+      std::fprintf(stderr, "\r[%s %s] t = %5.1f / %.1f s", position.c_str(), sc.name.c_str(), t, total);
+    } else if (t >= 0.25 * (quarters_shown + 1) * total - 1e-9) {
+      ++quarters_shown;
+      std::fprintf(stderr, "[%s %s] t = %5.1f / %.1f s\n", position.c_str(), sc.name.c_str(), t, total);
+    }
+  };
+  const flight::RunRecord run = flight::simulate(sc, controller, options);
+  if (terminal) std::fprintf(stderr, "\n");
+  const std::filesystem::path run_dir = out / sc.name;
+  std::filesystem::create_directories(run_dir);
+  flight::write_time_series_csv(run_dir / "time_series.csv", run);
+  flight::write_run_json(run_dir / "run.json", sc, run);
+  flight::WindField wind = options.plant.wind;
+  wind.steady = sc.wind;
+  const flight::ScenarioSummary s = flight::summarize(sc, run, flight::escape_figures(sc, run, wind));
+  fmt::print("{}: {}{} ({} of {} checks passed); {}\n", sc.name, s.passed ? "pass" : "FAIL",
+             s.diverged ? ", diverged" : "",
+             std::count_if(s.checks.begin(), s.checks.end(), [](const flight::CheckResult& c) { return c.passed; }),
+             s.checks.size(), (run_dir / "time_series.csv").string());
+  return s;
+}
+
+// Every scenario once with the named controller, then <out>/summary.md and summary.json.
+int fly_scenarios(const std::vector<std::string>& names, const flight::ScenarioCommandLine& command_line,
+                  const std::string& controller_name, const flight::SimulationOptions& options) {
+  std::vector<flight::ScenarioSummary> summaries;
+  for (std::size_t n = 0; n < names.size(); ++n) {
+    const flight::Scenario sc = flight::load_scenario(command_line.scenarios_dir / (names[n] + ".scn"));
+    std::unique_ptr<flight::Controller> controller =
+        controller_name == "nmpc"
+            ? flight::make_nmpc_controller()
+            : std::make_unique<flight::HoldTrimController>(flight::wings_level_trim(sc.airspeed).control);
+    summaries.push_back(fly_one(sc, *controller, options, command_line.out_dir,
+                                fmt::format("{}/{}", n + 1, names.size())));
+  }
+  flight::write_text(command_line.out_dir / "summary.md", flight::summary_markdown(summaries));
+  flight::write_text(command_line.out_dir / "summary.json", flight::summary_json(summaries));
+  fmt::print("summary: {} and {}\n", (command_line.out_dir / "summary.md").string(),
+             (command_line.out_dir / "summary.json").string());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -74,59 +125,14 @@ int main(int argc, char** argv) {
 
   const std::vector<std::string> names =
       scenario == "all" ? paper_scenarios : std::vector<std::string>{scenario};
+  flight::SimulationOptions options;
+  options.plant.rel_tol = options.plant.abs_tol = rel_tol;
+  options.substeps = substeps;
+  options.duration = command_line.duration;
   try {
-    if (!campaign_line.runs->empty()) {
-      if (controller_name != "nmpc") throw flight::ScenarioError("flight_sim: error: campaigns fly the nmpc controller");
-      flight::SimulationOptions options;
-      options.plant.rel_tol = options.plant.abs_tol = rel_tol;
-      options.substeps = substeps;
-      options.duration = command_line.duration;
-      return fly_campaigns(names, command_line, campaign_line.campaign, options);
-    }
-    std::vector<flight::ScenarioSummary> summaries;
-    for (std::size_t n = 0; n < names.size(); ++n) {
-      const flight::Scenario sc = flight::load_scenario(command_line.scenarios_dir / (names[n] + ".scn"));
-      std::unique_ptr<flight::Controller> controller =
-          controller_name == "nmpc"
-              ? flight::make_nmpc_controller()
-              : std::make_unique<flight::HoldTrimController>(flight::wings_level_trim(sc.airspeed).control);
-      flight::SimulationOptions options;
-      options.plant.rel_tol = options.plant.abs_tol = rel_tol;
-      options.substeps = substeps;
-      options.duration = command_line.duration;
-      // One line updated in place on a terminal; a line per quarter of the run in a log.
-      const bool terminal = isatty(fileno(stderr));
-      int quarters_shown = 0;
-      options.progress = [&](double t, double total) {
-        if (terminal) {
-          std::fprintf(stderr, "\r[%zu/%zu %s] t = %5.1f / %.1f s", n + 1, names.size(),
-                       sc.name.c_str(), t, total);
-        } else if (t >= 0.25 * (quarters_shown + 1) * total - 1e-9) {
-          ++quarters_shown;
-          std::fprintf(stderr, "[%zu/%zu %s] t = %5.1f / %.1f s\n", n + 1, names.size(),
-                       sc.name.c_str(), t, total);
-        }
-      };
-      const flight::RunRecord run = flight::simulate(sc, *controller, options);
-      if (terminal) std::fprintf(stderr, "\n");
-      const std::filesystem::path run_dir = command_line.out_dir / sc.name;
-      std::filesystem::create_directories(run_dir);
-      flight::write_time_series_csv(run_dir / "time_series.csv", run);
-      flight::write_run_json(run_dir / "run.json", sc, run);
-      flight::WindField wind = options.plant.wind;
-      wind.steady = sc.wind;
-      summaries.push_back(flight::summarize(sc, run, flight::escape_figures(sc, run, wind)));
-      const flight::ScenarioSummary& s = summaries.back();
-      fmt::print("{}: {}{} ({} of {} checks passed); {}\n", sc.name, s.passed ? "pass" : "FAIL",
-                 s.diverged ? ", diverged" : "",
-                 std::count_if(s.checks.begin(), s.checks.end(),
-                               [](const flight::CheckResult& c) { return c.passed; }),
-                 s.checks.size(), (run_dir / "time_series.csv").string());
-    }
-    flight::write_text(command_line.out_dir / "summary.md", flight::summary_markdown(summaries));
-    flight::write_text(command_line.out_dir / "summary.json", flight::summary_json(summaries));
-    fmt::print("summary: {} and {}\n", (command_line.out_dir / "summary.md").string(),
-               (command_line.out_dir / "summary.json").string());
+    if (campaign_line.runs->empty()) return fly_scenarios(names, command_line, controller_name, options);
+    if (controller_name != "nmpc") throw flight::ScenarioError("flight_sim: error: campaigns fly the nmpc controller");
+    return fly_campaigns(names, command_line, campaign_line.campaign, options);
   } catch (const flight::ScenarioError& e) {
     fmt::print(stderr, "{}\n", e.what());
     return 2;
@@ -134,5 +140,4 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "flight_sim: error: {}\n", e.what());
     return 1;
   }
-  return 0;
 }

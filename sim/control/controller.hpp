@@ -13,8 +13,8 @@
 
 namespace flight {
 
-inline constexpr int N = 20;             // shooting intervals
-inline constexpr double sampling = 0.5;  // s, TH / N
+inline constexpr int N = ::aircraft::Model::N;             // shooting intervals
+inline constexpr double sampling = ::aircraft::Model::dt;  // s, one interval: TH / N
 
 // The runtime parameters of one shooting node, named as in models/aircraft.ocp.
 struct NodeData {
