@@ -11,8 +11,7 @@
 // ball is moved sideways (perpendicular to its velocity guess) out to the ball's surface; the NLP
 // is unchanged, only where its Newton iterations start (docs/rti.md, measured).
 //
-// Slacks: node 0's QP slacks (the larger of the lower and upper one) of the envelope rows and of
-// the obstacle rows, at the soft rows' places in the model.
+// Slacks: node 0's QP slacks of the envelope and obstacle rows (read_node0_slacks).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -55,16 +54,10 @@ class AircraftRtiPolicy {
 
   template <class Solver>
   void read_slacks(const Solver& solver, ControlResult& r) const {
-    const auto& qp = solver.multipliers();
-    for (int j = 0; j < n_envelope_rows; ++j)
-      r.envelope_slack[j] = std::max(qp.sl[0][envelope_row + j], qp.su[0][envelope_row + j]);
-    for (int j = 0; j < max_obstacles; ++j)
-      r.obstacle_slack[j] = std::max(qp.sl[0][obstacle_row + j], qp.su[0][obstacle_row + j]);
+    read_node0_slacks(solver.multipliers().sl[0], solver.multipliers().su[0], r);
   }
 
  private:
-  static constexpr int envelope_row = 0, n_envelope_rows = 7, obstacle_row = 7;
-
   // Node data d's active inflated balls (c, R) and the node's position guess p, velocity guess v:
   // with r = p - c split into a along v and a lateral part l, a guess with |r| < R goes to
   // c + a + sqrt(R^2 - |a|^2) l / |l|, the surface point at the same distance along v.

@@ -69,10 +69,12 @@ NodeData RuntimeData::node(double now, double node_time) const {
     d.obstacle_radius[j] = o.radius;
     d.obstacle_active[j] = now >= o.reveal_time ? 1.0 : 0.0;
   }
+  // An unused slot keeps the model file's defaults (far away, inactive).
+  static const auto defaults = ::aircraft::NodeData::from_parameters(::aircraft::Model::default_parameters);
   for (std::size_t j = scenario_.obstacles.size(); j < max_obstacles; ++j) {
-    // The model file's defaults for an unused slot: far away, radius 1, inactive.
-    for (int i = 0; i < 3; ++i) d.obstacle_center[3 * j + i] = 1e5;
-    d.obstacle_radius[j] = 1.0;
+    for (int i = 0; i < 3; ++i) d.obstacle_center[3 * j + i] = defaults.obstacle_center[3 * j + i];
+    d.obstacle_radius[j] = defaults.obstacle_radius[j];
+    d.obstacle_active[j] = defaults.obstacle_active[j];
   }
   d.wind = scenario_.wind;
   return d;

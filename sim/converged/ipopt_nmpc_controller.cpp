@@ -39,18 +39,13 @@ ref::Options ipopt_options(double tol) {
 }  // namespace
 
 struct IpoptNmpcController::Plan {
-  // The generated solver only translates NodeData into parameter vectors with its named setters,
-  // through the same function as the RTI controller (node_parameters.hpp): both see the same data.
-  std::unique_ptr<::aircraft::Solver> solver = std::make_unique<::aircraft::Solver>();
   std::optional<ref::Solution<Model>> previous;
 
-  ref::Parameters<Model> parameters(const Horizon& horizon) {
-    ::aircraft::Solver& s = *solver;
+  // The same translation of the runtime data as the RTI controller's (node_parameters.hpp): both
+  // solve with the same parameters.
+  static ref::Parameters<Model> parameters(const Horizon& horizon) {
     ref::Parameters<Model> p(Model::N + 1);
-    for (int k = 0; k <= N; ++k) {
-      set_node_parameters(s, k, horizon[k]);
-      p[k] = s.parameters(k);
-    }
+    for (int k = 0; k <= N; ++k) model_node_data(horizon[k]).to_parameters(p[k]);
     return p;
   }
 };
@@ -88,8 +83,7 @@ ControlResult IpoptNmpcController::control(double t, const State& x, const Horiz
   r.u = s.u[0];
   r.status = s.converged ? 0 : (s.status != 0 ? s.status : -1);
   r.qp_iterations = s.iterations;
-  for (int j = 0; j < 7; ++j) r.envelope_slack[j] = std::max(s.sl[0][j], s.su[0][j]);
-  for (int j = 0; j < max_obstacles; ++j) r.obstacle_slack[j] = std::max(s.sl[0][7 + j], s.su[0][7 + j]);
+  read_node0_slacks(s.sl[0], s.su[0], r);
   plan_->previous = std::move(s);
   const auto elapsed = std::chrono::steady_clock::now() - start;
   r.feedback_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(elapsed).count();

@@ -52,7 +52,7 @@ void write_time_series_csv(const std::filesystem::path& file, const RunRecord& r
     for (const auto& [name, value] : limit_columns(static_cast<Quantity>(q)))
       header.push_back(name);
   }
-  for (int i = 1; i <= 7; ++i) header.push_back("slack_envelope_" + std::to_string(i));
+  for (int i = 1; i <= n_envelope_rows; ++i) header.push_back("slack_envelope_" + std::to_string(i));
   for (int i = 1; i <= max_obstacles; ++i) header.push_back("slack_obstacle_" + std::to_string(i));
   for (const char* c : {"status", "qp_iterations", "preparation_ns", "feedback_ns"})
     header.push_back(c);

@@ -62,7 +62,12 @@ struct EscapeRequest {
   double window;  // s
 };
 
-inline constexpr int max_obstacles = 3;  // NO of models/aircraft.ocp
+// The solver's soft rows: the envelope's (CL_max ... TR_min, in the model's order), then one per
+// obstacle (NO of models/aircraft.ocp).
+using SoftRowIndex = ::aircraft::SoftRowIndex;
+inline constexpr int n_envelope_rows = SoftRowIndex::TR_min - SoftRowIndex::CL_max + 1;
+inline constexpr int max_obstacles = SoftRowIndex::obstacle_count;
+static_assert(n_envelope_rows == ::aircraft::NodeData::W_env_l1_size, "one L1 weight per envelope row");
 
 // The L1 and L2 weights of a family of soft rows (every row of the family gets the same);
 // an absent one keeps the model file's value.
@@ -83,7 +88,7 @@ struct Scenario {
   std::optional<PositionWeightsOff> position_weights_off;
   Vec3 wind{0, 0, 0};
   std::optional<double> qbeta;  // absent: the model file's value
-  SlackWeights envelope_slack;   // the 7 envelope rows
+  SlackWeights envelope_slack;   // the n_envelope_rows envelope rows
   SlackWeights obstacle_slack;   // the NO obstacle rows
   std::vector<EscapeRequest> escapes;
   std::vector<Check> checks;

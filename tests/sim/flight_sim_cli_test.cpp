@@ -38,8 +38,8 @@ TEST(FlightSimCli, WritesTheTimeSeriesAndTheSummary) {
   ASSERT_TRUE(json.contains("aileron-failure"));
   EXPECT_EQ(json["aileron-failure"]["time_flown_s"].get<double>(), 1.0);
   EXPECT_NE(read(out / "summary.md").find("| `aileron-failure` | hold-trim |"), std::string::npos);
-  EXPECT_NE(read(out / "aileron-failure" / "run.json").find("\"surface\": \"aileron\""),
-            std::string::npos);
+  const nlohmann::json run_json = nlohmann::json::parse(read(out / "aileron-failure" / "run.json"));
+  EXPECT_EQ(run_json["failure"]["surface"], "aileron");
 
   if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3 for the figures";
   const std::string plot = "/usr/bin/python3 " + std::string(OCPGEN_SOURCE_DIR) +
