@@ -1,6 +1,6 @@
 
 // aircraft_solver.cpp: aircraft::Solver's own functions and, of the NLP layer and the RTI solver
-// for aircraft::Model (declared extern in aircraft_solver.hpp), construction, guesses and shift.
+// for aircraft::Model (declared extern in aircraft_solver.hpp), construction, guesses, shift and the KKT residual.
 // The feedback with its QP is compiled in aircraft_solver_feedback.cpp, the linearisation in
 // aircraft_solver_preparation.cpp and the full SQP in aircraft_solver_sqp.cpp, so no one file
 // compiles the whole solver.
@@ -13,6 +13,8 @@ template void ocpgen::nlp::OcpNlp<aircraft::Model>::settle_warm_starts() noexcep
 template void ocpgen::nlp::OcpNlp<aircraft::Model>::reseat(const ocpgen::nlp::OcpNlp<aircraft::Model>::State&) noexcept;
 template bool ocpgen::nlp::OcpNlp<aircraft::Model>::model_defined_at(
     const ocpgen::nlp::OcpNlp<aircraft::Model>::State&) const noexcept;
+template double ocpgen::nlp::OcpNlp<aircraft::Model>::kkt_residual(
+    const ocpgen::nlp::OcpNlp<aircraft::Model>::State&) noexcept;
 template void ocpgen::RtiSolver<aircraft::Model>::set_state_guess(int, const ocpgen::RtiSolver<aircraft::Model>::State&) noexcept;
 template void ocpgen::RtiSolver<aircraft::Model>::set_control_guess(int, const ocpgen::RtiSolver<aircraft::Model>::Control&) noexcept;
 template void ocpgen::RtiSolver<aircraft::Model>::shift() noexcept;

@@ -1,4 +1,4 @@
-// The path rows' curvature in the QP Hessian (rti_curvature.hpp) on a double integrator tracking a
+// The path rows' curvature in the QP Hessian (nlp/hessian.hpp) on a double integrator tracking a
 // speed beyond its soft limit (speed_limit.hpp): Gauss-Newton, whose Hessian misses 2 W of the
 // Lagrangian's curvature in v, stalls; with the curvature the SQP converges in a few steps to a
 // point that is stationary for the penalised single-shooting cost (checked by finite differences,

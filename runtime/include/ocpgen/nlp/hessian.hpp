@@ -13,7 +13,7 @@
 // Gauss-Newton's. The sum can be indefinite; regularisation.hpp is the safeguard.
 #include <cstdint>
 
-#include "ocpgen/integrators/all_finite.hpp"
+#include "ocpgen/linalg/all_finite.hpp"
 #include "ocpgen/linalg/semidefinite_projection.hpp"
 #include "ocpgen/model.hpp"
 #include "ocpgen/qp/ocp_qp.hpp"

@@ -1,31 +1,71 @@
 #pragma once
 // The QP data of one node at the iterate (x_k, u_k): Gauss-Newton cost blocks from the residual
-// Jacobians, [Q S'; S R] = J' W J and [q; r] = J' W r (Bock 1983; Diehl et al. 2005, sec. 3.2);
-// path constraints h + C dx + D du within [lh, uh]; boxes shifted by the iterate. The dynamics'
+// Jacobians, [Q S'; S R] = J' W J and [q; r] = J' W r (Bock 1983; Diehl et al. 2005, sec. 3.2),
+// over the generator's sparsity patterns where the model has them; path constraints h + C dx + D du within [lh, uh]; boxes shifted by the iterate. The dynamics'
 // rows (b_k, A_k, B_k from the integrator's sensitivities) are the caller's (ocp_nlp.hpp).
 #include <array>
 
-#include "ocpgen/integrators/all_finite.hpp"
+#include "ocpgen/linalg/all_finite.hpp"
 #include "ocpgen/model.hpp"
 #include "ocpgen/qp/ocp_qp.hpp"
 
 namespace ocpgen::nlp {
 
+// The nonzero columns of each row of a residual Jacobian (ny x nw, [Jx Ju]) from the model's
+// structural patterns (HasJacobianPatterns), increasing within a row: CSC turned into rows at
+// compile time.
+template <int ny, int nw, int nnz>
+struct RowPattern {
+  std::array<int, ny + 1> start{};
+  std::array<int, (nnz > 0 ? nnz : 1)> col{};
+};
+
+template <int ny, int nx, int nu, auto& x_start, auto& x_row, auto& u_start, auto& u_row>
+constexpr auto row_pattern() noexcept {
+  constexpr int nnz = x_start[nx] + (nu > 0 ? u_start[nu] : 0);
+  RowPattern<ny, nx + nu, nnz> p{};
+  const auto each = [&](auto&& f) {  // every structural nonzero (row, column), column by column
+    for (int c = 0; c < nx; ++c)
+      for (int e = x_start[c]; e < x_start[c + 1]; ++e) f(x_row[e], c);
+    if constexpr (nu > 0)
+      for (int c = 0; c < nu; ++c)
+        for (int e = u_start[c]; e < u_start[c + 1]; ++e) f(u_row[e], nx + c);
+  };
+  each([&](int r, int) { ++p.start[r + 1]; });
+  for (int r = 0; r < ny; ++r) p.start[r + 1] += p.start[r];
+  std::array<int, ny + 1> next = p.start;
+  each([&](int r, int c) { p.col[next[r]++] = c; });
+  return p;
+}
+
+// The columns of row i that may be nonzero: the pattern's where the model has one, else those
+// whose value is nonzero (NaN is kept). Returns their count.
+template <int ny, int nw, class Pattern, class Jacobian>
+int row_nonzeros(const Pattern* pattern, const Jacobian& J, int i, std::array<int, nw>& nonzero) noexcept {
+  int count = 0;
+  if (pattern != nullptr) {
+    for (int e = pattern->start[i]; e < pattern->start[i + 1]; ++e) nonzero[count++] = pattern->col[e];
+  } else {
+    for (int j = 0; j < nw; ++j) {
+      if (J(i, j) != 0.0) nonzero[count++] = j;
+    }
+  }
+  return count;
+}
+
 // H = J' diag(w) J and g = J' diag(w) r of 1/2 sum_i w_i r_i^2, formed row by row from the
 // nonzeros of each row of J (ny x nw): tracking residuals (x - x_ref, u - u_ref) have one nonzero
-// per row, so this is a few hundred products where the dense J' W J is ny nw^2. Each product
-// goes to add_h(a, b, t) for both H(a, b) and H(b, a) (a < b), so H is exactly symmetric; H
-// starts at zero (the caller's).
-template <int ny, int nw, class Jacobian, class AddH>
-void gauss_newton(const qp::Vec<ny>& r, const qp::Vec<ny>& w, const Jacobian& J, AddH&& add_h,
-                  qp::Vec<nw>& g) noexcept {
+// per row, so this is a few hundred products where the dense J' W J is ny nw^2. A structural
+// nonzero that is zero at this point adds exact zeros, so the pattern and the value scan give the
+// same sums. Each product goes to add_h(a, b, t) for both H(a, b) and H(b, a) (a < b), so H is
+// exactly symmetric; H starts at zero (the caller's).
+template <int ny, int nw, class Pattern, class Jacobian, class AddH>
+void gauss_newton(const qp::Vec<ny>& r, const qp::Vec<ny>& w, const Jacobian& J, const Pattern* pattern,
+                  AddH&& add_h, qp::Vec<nw>& g) noexcept {
   g.setZero();
   std::array<int, nw> nonzero{};
   for (int i = 0; i < ny; ++i) {
-    int count = 0;
-    for (int j = 0; j < nw; ++j) {
-      if (J(i, j) != 0.0) nonzero[count++] = j;  // NaN is kept
-    }
+    const int count = row_nonzeros<ny, nw>(pattern, J, i, nonzero);
     for (int a = 0; a < count; ++a) {
       const int ja = nonzero[a];
       const double wJa = w(i) * J(i, ja);
@@ -37,6 +77,31 @@ void gauss_newton(const qp::Vec<ny>& r, const qp::Vec<ny>& w, const Jacobian& J,
         add_h(nonzero[b], ja, t);
       }
     }
+  }
+}
+
+// The models' row patterns of the stage and terminal residual Jacobians, or nullptr (scan).
+template <OcpModel M>
+const auto* stage_residual_rows() noexcept {
+  if constexpr (HasJacobianPatterns<M>) {
+    static constexpr auto p =
+        row_pattern<M::ny, M::nx, M::nu, M::stage_residual_jacobian_x_col_start, M::stage_residual_jacobian_x_row,
+                    M::stage_residual_jacobian_u_col_start, M::stage_residual_jacobian_u_row>();
+    return &p;
+  } else {
+    return static_cast<const RowPattern<M::ny, M::nx + M::nu, 1>*>(nullptr);
+  }
+}
+
+template <OcpModel M>
+const auto* terminal_residual_rows() noexcept {
+  if constexpr (HasJacobianPatterns<M>) {
+    static constexpr auto p =
+        row_pattern<M::nyN, M::nx, 0, M::terminal_residual_jacobian_x_col_start, M::terminal_residual_jacobian_x_row,
+                    M::terminal_residual_jacobian_x_col_start, M::terminal_residual_jacobian_x_row>();
+    return &p;
+  } else {
+    return static_cast<const RowPattern<M::nyN, M::nx, 1>*>(nullptr);
   }
 }
 
@@ -63,7 +128,7 @@ bool stage_cost_blocks(Qp& qp, int k, const double* x, const double* u, const do
   Q.setZero();
   S.setZero();
   R.setZero();
-  gauss_newton<ny, nw>(r, w, J, [&](int a, int b, double t) {
+  gauss_newton<ny, nw>(r, w, J, stage_residual_rows<M>(), [&](int a, int b, double t) {
     if (a < nx && b < nx) Q(a, b) += t;
     else if (a >= nx && b < nx) S(a - nx, b) += t;
     else if (a >= nx) R(a - nx, b - nx) += t;
@@ -85,7 +150,8 @@ bool terminal_cost_blocks(Qp& qp, const double* x, const double* p, double regul
   M::terminal_weights(p, w.data());
   auto& Q = qp.Q[N];
   Q.setZero();
-  gauss_newton<nyN, nx>(r, w, Jx, [&](int a, int b, double t) { Q(a, b) += t; }, qp.q[N]);
+  gauss_newton<nyN, nx>(r, w, Jx, terminal_residual_rows<M>(), [&](int a, int b, double t) { Q(a, b) += t; },
+                        qp.q[N]);
   Q.diagonal().array() += regularisation;
   return all_finite(r.data(), nyN) && all_finite(Jx.data(), nyN * nx) && all_finite(w.data(), nyN);
 }

@@ -5,7 +5,7 @@
 // + pi_k' (Phi_k - x_{k+1})). The dynamics term is the one that matters on the aircraft's
 // obstacle case: the obstacle's L1 weight flows into the costates, and without the term the
 // Gauss-Newton iteration at Ipopt's optimum expands every step by 2.1 (docs/reference.md).
-#include "ocpgen/integrators/all_finite.hpp"
+#include "ocpgen/linalg/all_finite.hpp"
 #include "ocpgen/integrators/integrator.hpp"
 #include "ocpgen/integrators/second_derivatives.hpp"
 #include "ocpgen/model.hpp"

@@ -8,7 +8,7 @@
 #include <array>
 #include <limits>
 
-#include "ocpgen/integrators/all_finite.hpp"
+#include "ocpgen/linalg/all_finite.hpp"
 #include "ocpgen/integrators/integrator.hpp"
 #include "ocpgen/model.hpp"
 #include "ocpgen/nlp/hessian.hpp"
@@ -36,7 +36,18 @@ struct OcpNlp {
   // Path-row values at the last linearisation point: k = 0..N-1, and at N.
   std::array<std::array<double, nh>, N> h{};
   std::array<double, nhN> hN{};
-  ResidualJacobianScratch<M> scratch{};
+  // The trial point of a line search (the SQP's): the iterate plus a fraction of the QP's step.
+  struct TrialPoint {
+    typename Iterate<M>::States x;
+    typename Iterate<M>::Controls u;
+  };
+  // One node's residual Jacobian while a linearisation (or the Hessian ladder, in a QP solve)
+  // forms the Gauss-Newton blocks, or the SQP's trial point while it searches along a step: never
+  // both live, since the SQP rebuilds its trial point from the step after every QP solve.
+  union Workspace {
+    ResidualJacobianScratch<M> jacobian;
+    TrialPoint trial;
+  } workspace{};
   NlpState state;
   Integrator<M> integrator;
   std::array<typename Integrator<M>::WarmStart, N> warm;
@@ -59,12 +70,9 @@ struct OcpNlp {
   // The model's right-hand side at (x0, u_0) is finite: the RTI's QP is linearised at the
   // predicted state, so a measured state where the model divides by zero would otherwise pass.
   bool model_defined_at(const State& x0) const noexcept;
-  // Max-norm KKT residual at the last linearisation with the iterate's multipliers
-  // (kkt_residual.hpp), or infinity if the QP is stale.
-  double kkt_residual(const State& x0) const noexcept {
-    if (!state.prepared()) return std::numeric_limits<double>::infinity();
-    return nlp::kkt_residual(qp, iterate.multipliers, x0.data(), iterate.x[0].data());
-  }
+  // Max-norm KKT residual of the NLP at the last linearisation with the iterate's multipliers
+  // (kkt_residual.hpp; x0 is written into the QP as solve_qp does), or infinity if it is stale.
+  double kkt_residual(const State& x0) noexcept;
   // The iterate one interval forward; the new last interval starts where the old one ended, with
   // the duplicated control (where that integration fails, x_N is duplicated as well).
   void shift() noexcept;
@@ -118,11 +126,11 @@ Status OcpNlp<M>::linearise(HessianMode mode, double regularisation, QpCounters&
     const Status s = integrator.integrate(warm[k], x, u, p, qp.b[k].data(), qp.A[k].data(), qp.B[k].data());
     if (s != Status::success) return s;
     for (int i = 0; i < nx; ++i) qp.b[k](i) -= it.x[k + 1][i];
-    const bool cost_finite = stage_cost_blocks<M>(qp, k, x, u, p, regularisation, scratch);
+    const bool cost_finite = stage_cost_blocks<M>(qp, k, x, u, p, regularisation, workspace.jacobian);
     if (!stage_constraint_rows<M>(qp, k, x, u, p, h[k]) || !cost_finite) return Status::numerical_failure;
   }
   const double *xN = it.x[N].data(), *pN = it.p[N].data();
-  const bool cost_finite = terminal_cost_blocks<M>(qp, xN, pN, regularisation, scratch);
+  const bool cost_finite = terminal_cost_blocks<M>(qp, xN, pN, regularisation, workspace.jacobian);
   if (!terminal_constraint_rows<M>(qp, xN, pN, hN) || !cost_finite) return Status::numerical_failure;
   state.qp = QpState::gauss_newton;
   state.failed_linearisations = 0;
@@ -159,6 +167,12 @@ bool OcpNlp<M>::model_defined_at(const State& x0) const noexcept {
   State f;
   M::ode(x0.data(), iterate.u[0].data(), iterate.p[0].data(), f.data());
   return all_finite(f.data(), nx);
+}
+
+template <OcpModel M>
+double OcpNlp<M>::kkt_residual(const State& x0) noexcept {
+  if (!state.prepared()) return std::numeric_limits<double>::infinity();
+  return nlp::kkt_residual(qp, iterate.multipliers, x0.data(), iterate.x[0].data());
 }
 
 template <OcpModel M>

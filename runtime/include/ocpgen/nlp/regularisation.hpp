@@ -8,7 +8,7 @@
 // not the first attempt: a block may be indefinite where the QP's reduced Hessian is not, and
 // there the exact curvature gives the fast local convergence it is added for.
 //
-// Nlp is nlp::OcpNlp<M> (ocp_nlp.hpp): its QP, iterate, state and residual-Jacobian scratch.
+// Nlp is nlp::OcpNlp<M> (ocp_nlp.hpp): its QP, iterate, state and workspace.
 #include "ocpgen/nlp/hessian.hpp"
 #include "ocpgen/nlp/linearisation.hpp"
 #include "ocpgen/nlp/state.hpp"
@@ -21,9 +21,9 @@ void use_gauss_newton_hessian(Nlp& nlp, double regularisation) noexcept {
   using M = typename Nlp::Model;
   auto& it = nlp.iterate;
   for (int k = 0; k < M::N; ++k) {
-    stage_cost_blocks<M>(nlp.qp, k, it.x[k].data(), it.u[k].data(), it.p[k].data(), regularisation, nlp.scratch);
+    stage_cost_blocks<M>(nlp.qp, k, it.x[k].data(), it.u[k].data(), it.p[k].data(), regularisation, nlp.workspace.jacobian);
   }
-  terminal_cost_blocks<M>(nlp.qp, it.x[M::N].data(), it.p[M::N].data(), regularisation, nlp.scratch);
+  terminal_cost_blocks<M>(nlp.qp, it.x[M::N].data(), it.p[M::N].data(), regularisation, nlp.workspace.jacobian);
   nlp.state.qp = QpState::gauss_newton;
 }
 

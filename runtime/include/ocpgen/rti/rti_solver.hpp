@@ -9,7 +9,7 @@
 // iterate is sqp/sqp_solver.hpp (SqpSolver::solve(rti.nlp(), x0)).
 #include <array>
 
-#include "ocpgen/integrators/all_finite.hpp"
+#include "ocpgen/linalg/all_finite.hpp"
 #include "ocpgen/model.hpp"
 #include "ocpgen/nlp/ocp_nlp.hpp"
 #include "ocpgen/nlp/regularisation.hpp"
@@ -49,7 +49,7 @@ class RtiSolver {
   // Path-constraint values h at the point of the last linearisation: k = 0..N-1, and at N.
   const std::array<double, nh>& constraint_values(int k) const noexcept { return nlp_.h[k]; }
   const std::array<double, nhN>& terminal_constraint_values() const noexcept { return nlp_.hN; }
-  // The QP of the last linearisation (x0 as of the last feedback), for inspection.
+  // The QP of the last linearisation (x0 as of the last feedback or kkt_residual), for inspection.
   const Qp& qp() const noexcept { return nlp_.qp; }
 
   RtiOptions& options() noexcept { return options_; }
@@ -67,7 +67,7 @@ class RtiSolver {
   // Max-norm KKT residual of the multiple-shooting NLP at the last linearisation's point with
   // the stored multipliers and slacks (stationarity, dynamics and x0 = x_0, inequalities,
   // complementarity), or infinity if that linearisation failed or the iterate moved since.
-  double kkt_residual(const State& x0) const noexcept { return nlp_.kkt_residual(x0); }
+  double kkt_residual(const State& x0) noexcept { return nlp_.kkt_residual(x0); }
 
  private:
   Status prepare_for_feedback(const State& x0) noexcept;

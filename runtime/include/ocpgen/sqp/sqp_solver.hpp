@@ -3,9 +3,9 @@
 // to a KKT tolerance: each iteration linearises, solves the QP (with the Hessian SqpOptions names)
 // and takes a step of length alpha found by backtracking on the exact L1 penalty merit function
 // (merit.hpp), with one second-order correction of a rejected full step first
-// (second_order_correction.hpp). The solver holds only its options, statistics and the trial
-// point: it works on an NLP owned elsewhere, such as an RtiSolver's (rti.nlp()), so both iterate
-// on one point without a second copy of the big objects.
+// (second_order_correction.hpp). The solver holds only its options and statistics: it works on
+// an NLP owned elsewhere, such as an RtiSolver's (rti.nlp()), so both iterate on one point
+// without a second copy of the big objects; its trial point is the NLP's workspace (ocp_nlp.hpp).
 //
 // Optionally (SqpOptions::settle_integration, implied by the exact Hessian) the NLP is the one
 // with the exact collocation map: before each linearisation, and in every merit evaluation, each
@@ -16,7 +16,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ocpgen/integrators/all_finite.hpp"
+#include "ocpgen/linalg/all_finite.hpp"
 #include "ocpgen/integrators/settled.hpp"
 #include "ocpgen/model.hpp"
 #include "ocpgen/nlp/hessian.hpp"
@@ -74,8 +74,6 @@ class SqpSolver {
 
   SqpOptions options_;
   SqpStats stats_;
-  typename nlp::Iterate<M>::States x_trial_{};
-  typename nlp::Iterate<M>::Controls u_trial_{};
 };
 
 template <OcpModel M>
@@ -152,8 +150,8 @@ Status SqpSolver<M>::take_step(Nlp& nlp, const State& x0, const QpTolerances& to
   if (!usable(s)) return s;
   penalty = std::max(penalty, 1.1 * sqp::max_multiplier(nlp.qp_solution) + 1e-8);
   stats_.step_length = line_search(nlp, x0, tol, penalty, c);
-  it.x = x_trial_;
-  it.u = u_trial_;
+  it.x = nlp.workspace.trial.x;
+  it.u = nlp.workspace.trial.u;
   it.multipliers = nlp.qp_solution;
   if (nlp.state.curvature_in_qp()) ++stats_.curvature_steps;
   nlp.state.iterate_moved();
@@ -170,10 +168,11 @@ double SqpSolver<M>::line_search(Nlp& nlp, const State& x0, const QpTolerances& 
   const double model = sqp::model_at_step(nlp.qp, nlp.qp_solution);
   const double predicted = model - sqp::soft_penalty_at_linearisation(nlp.qp) -
                            penalty * sqp::infeasibility_at_linearisation(nlp.qp);
-  x_trial_ = nlp.iterate.x;
-  u_trial_ = nlp.iterate.u;
+  auto& trial = nlp.workspace.trial;
+  trial.x = nlp.iterate.x;
+  trial.u = nlp.iterate.u;
   bool ok = true;
-  const double phi0 = sqp::merit(nlp, x_trial_, u_trial_, x0, penalty, settle(), ok);
+  const double phi0 = sqp::merit(nlp, trial.x, trial.u, x0, penalty, settle(), ok);
   const double resolution =
       sqp::merit_resolution * std::max(1.0, std::abs(phi0)) + std::abs(nlp.qp_solution.objective - model);
   const Armijo armijo{phi0, predicted, options_.armijo};
@@ -186,7 +185,7 @@ double SqpSolver<M>::line_search(Nlp& nlp, const State& x0, const QpTolerances& 
     phi = merit_along_step(nlp, x0, penalty, alpha, ok);
     accepted = ok && armijo.holds(alpha, phi);
   }
-  if (!accepted) nlp.iterate.point_along_step(nlp.qp_solution, alpha, x_trial_, u_trial_);
+  if (!accepted) nlp.iterate.point_along_step(nlp.qp_solution, alpha, trial.x, trial.u);
   return alpha;
 }
 
@@ -199,7 +198,8 @@ bool SqpSolver<M>::corrected_step(Nlp& nlp, const State& x0, const QpTolerances&
   auto& it = nlp.iterate;
   it.multipliers = nlp.qp_solution;
   bool accepted = false;
-  if (sqp::shift_qp_by_second_order_error(nlp, x_trial_, u_trial_, settle()) && usable(solve_qp(nlp, x0, tol, c))) {
+  auto& trial = nlp.workspace.trial;
+  if (sqp::shift_qp_by_second_order_error(nlp, trial.x, trial.u, settle()) && usable(solve_qp(nlp, x0, tol, c))) {
     bool ok = true;
     const double phi = merit_along_step(nlp, x0, penalty, 1.0, ok);
     accepted = ok && armijo.holds(1.0, phi);
@@ -215,9 +215,10 @@ bool SqpSolver<M>::corrected_step(Nlp& nlp, const State& x0, const QpTolerances&
 // phi at w + alpha d, the trial point moved there.
 template <OcpModel M>
 double SqpSolver<M>::merit_along_step(Nlp& nlp, const State& x0, double penalty, double alpha, bool& ok) noexcept {
-  nlp.iterate.point_along_step(nlp.qp_solution, alpha, x_trial_, u_trial_);
+  auto& trial = nlp.workspace.trial;
+  nlp.iterate.point_along_step(nlp.qp_solution, alpha, trial.x, trial.u);
   ok = true;
-  return sqp::merit(nlp, x_trial_, u_trial_, x0, penalty, settle(), ok);
+  return sqp::merit(nlp, trial.x, trial.u, x0, penalty, settle(), ok);
 }
 
 // The QP at the tight tolerances, again at the user's if that fails; if both fail with curvature
