@@ -1,7 +1,7 @@
 // rti_vs_nmpc: flies one scenario (default the U-turn) once with the generated RTI controller and
 // once with Ipopt solving the same OCP to convergence at every step (the same runtime data, the
 // same plant), and writes <out>/rti_vs_nmpc.json and .md: both closed-loop costs, the largest
-// difference of the applied controls, step times and Ipopt's iterations (issue 6; docs/reference.md).
+// difference of the applied controls, step times and Ipopt's iterations (docs/reference.md).
 // Offline: minutes (Ipopt takes seconds per step).
 #include <fmt/format.h>
 

@@ -52,7 +52,7 @@ struct ScenarioSummary {
   bool passed = true;  // every check passed and the run did not diverge
 };
 
-inline constexpr double wings_level_tolerance = 0.1;  // on |e3 - 1z| (issue 7)
+inline constexpr double wings_level_tolerance = 0.1;  // on |e3 - 1z| (docs/scenarios.md)
 
 // `escapes`: the best escapes the scenario asks for (escape_report.hpp computes them).
 ScenarioSummary summarize(const Scenario& scenario, const RunRecord& run,

@@ -14,7 +14,7 @@ if(TARGET aircraft_solver_firmware AND TARGET sim_plant)
   target_compile_options(generated_aircraft_solver_test PRIVATE -fno-exceptions -fno-rtti)
 endif()
 
-# Issue 7's closed-loop scenario results (host code: the simulator library throws on bad files).
+# The closed-loop scenario results (host code: the simulator's parts throw on bad files).
 if(TARGET aircraft_solver AND TARGET sim_escape)
   ocpgen_add_test(generated_aircraft_scenarios_test SOURCES aircraft_scenarios_test.cpp
                   LIBS aircraft_solver sim_escape)
@@ -44,6 +44,7 @@ if(TARGET aircraft_solver_firmware AND TARGET ocpgen_test_cartpole)
   set_target_properties(generated_c_api_test PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
                                                          LINKER_LANGUAGE CXX)
   target_compile_options(generated_c_api_test PRIVATE -Wall -Wextra -pedantic -Werror)
+  target_include_directories(generated_c_api_test PRIVATE ${PROJECT_SOURCE_DIR}/firmware)  # aircraft_trim.h
   target_link_libraries(generated_c_api_test PRIVATE aircraft_solver_firmware ocpgen_test_cartpole m)
   add_test(NAME GeneratedCApi.TwoSolversFlyFromC COMMAND generated_c_api_test)
 endif()

@@ -1,8 +1,9 @@
-// Issue 7's closed-loop results, asserted on the full scenarios of sim/scenarios with the
-// generated aircraft solver behind the simulator's adapter (sim/control/aircraft_rti_policy.hpp)
-// and its default remedies: the attitude reference as the first iterate, three SQP iterations
-// before the first real-time iteration and ten when an obstacle appears (docs/rti.md, "Closed
-// loop on the four scenarios"); each scenario file's own weights (envelope slack) apply.
+// The closed-loop results of docs/scenarios.md, asserted on the full scenarios of sim/scenarios
+// with the generated aircraft solver behind the simulator's adapter
+// (sim/control/aircraft_rti_policy.hpp) and its default remedies: the attitude reference as the
+// first iterate, three SQP iterations before the first real-time iteration and ten when an obstacle
+// appears (docs/rti.md, "Closed loop on the four scenarios"); each scenario file's own weights
+// (envelope slack) apply.
 #include <gtest/gtest.h>
 
 #include <aircraft_solver.hpp>
