@@ -5,7 +5,7 @@
 #   plant     the aircraft's physics (Odeint), its envelope and trim
 #   scenario  scenario files, the reference path, event schedules
 #   control   the Controller interface, the runtime data, the RTI adapter and its aircraft policy
-#   nmpc      the generated solver as a Controller (the build's one heavy unit)
+#   nmpc      the generated solver as a Controller (the simulator's one heavy unit)
 #   converged Ipopt solved to convergence at every step, as a Controller (host only)
 #   run       the closed loop
 #   report    summaries, time series, run.json
@@ -14,7 +14,7 @@
 # scenarios/ holds the scenario files (docs/scenarios.md).
 
 # The generated aircraft solver's headers without its library: whoever links a simulator part
-# chooses the solver build (portable, native or firmware) beside it.
+# chooses the solver's profile (host or firmware) beside it.
 add_library(sim_aircraft_api INTERFACE)
 target_include_directories(sim_aircraft_api INTERFACE ${OCPGEN_GENERATED_DIR}/aircraft)
 target_link_libraries(sim_aircraft_api INTERFACE ocpgen::runtime)

@@ -1,5 +1,5 @@
 #pragma once
-// The figures of one RTI-against-converged-NMPC experiment (issue 6): each run's closed-loop cost
+// The figures of one RTI-against-converged-NMPC experiment (docs/reference.md): each run's closed-loop cost
 // (stage_cost.hpp), the largest difference of the applied controls step by step, the step times,
 // and Ipopt's iterations and time per solve; written as JSON and as a Markdown table.
 #include <array>

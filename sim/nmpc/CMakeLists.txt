@@ -1,5 +1,5 @@
-# The generated aircraft solver as a Controller: the build's one heavy unit (~1 min), compiled once
-# and linked by both programs of apps/, for the build's instruction set (OCPGEN_ISA, cmake/Isa.cmake).
+# The generated aircraft solver as a Controller: the simulator's one heavy unit (~1 min), compiled
+# once and linked by both programs of apps/.
 add_library(sim_nmpc STATIC nmpc_controller.cpp)
 target_include_directories(sim_nmpc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sim_nmpc PUBLIC sim_control aircraft_solver)

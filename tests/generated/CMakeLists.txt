@@ -14,7 +14,7 @@ if(TARGET aircraft_solver_firmware AND TARGET sim_plant)
   target_compile_options(generated_aircraft_solver_test PRIVATE -fno-exceptions -fno-rtti)
 endif()
 
-# Issue 7's closed-loop scenario results (host code: the simulator library throws on bad files).
+# The closed-loop scenario results (host code: the simulator's parts throw on bad files).
 if(TARGET aircraft_solver AND TARGET sim_escape)
   ocpgen_add_test(generated_aircraft_scenarios_test SOURCES aircraft_scenarios_test.cpp
                   LIBS aircraft_solver sim_escape)
