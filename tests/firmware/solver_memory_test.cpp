@@ -21,12 +21,16 @@ struct Part {
 
 constexpr std::size_t kIterateBytes =
     sizeof(double) * ((M::N + 1) * M::np                  // parameters
-                      + 2 * ((M::N + 1) * M::nx + M::N * M::nu)  // iterate and line-search trial
+                      + (M::N + 1) * M::nx + M::N * M::nu  // iterate
                       + M::N * M::nh + M::nhN);          // path-constraint values
 
+// One node's residual Jacobian (kept off the stack) and the line search's trial point share one
+// union in the NLP layer (runtime/include/ocpgen/nlp/ocp_nlp.hpp): never both live.
+constexpr std::size_t kTrialBytes = sizeof(double) * ((M::N + 1) * M::nx + M::N * M::nu);
 constexpr std::size_t kResidualJacobianBytes =
     sizeof(double) * (M::ny * (M::nx + M::nu) > M::nyN * M::nx ? M::ny * (M::nx + M::nu)
                                                                 : M::nyN * M::nx);
+constexpr std::size_t kWorkspaceBytes = kTrialBytes > kResidualJacobianBytes ? kTrialBytes : kResidualJacobianBytes;
 
 constexpr Part kParts[] = {
     {"QP data (ocpgen::qp::OcpQp)", sizeof(Solver::Qp)},
@@ -34,8 +38,8 @@ constexpr Part kParts[] = {
     {"QP solution and accepted multipliers (2 x qp::OcpQpSolution)", 2 * sizeof(Solver::QpSolution)},
     {"integrator workspace (one, shared by the intervals)", sizeof(Integrator)},
     {"integrator warm starts (one per interval)", M::N * sizeof(Integrator::WarmStart)},
-    {"parameters, iterate, trial point, constraint values", kIterateBytes},
-    {"residual Jacobian of one node (kept off the stack)", kResidualJacobianBytes},
+    {"parameters, iterate, constraint values", kIterateBytes},
+    {"residual Jacobian of one node or the trial point (one union)", kWorkspaceBytes},
 };
 
 std::size_t parts_total() {
