@@ -44,31 +44,51 @@ inline void gemm(const double* __restrict a, const double* __restrict b, double*
 }
 
 // y (+)= a x with a (rows x depth, leading dimension lda), rows a multiple of kRowBlock.
-#if defined(__AVX512F__)
+// The vector forms reorder the sums; with two lanes (SSE2, NEON) they bought little and changed
+// the rounding of the ill-conditioned flip QP of tests/qp/data (23 -> 36 iterations), so those
+// targets keep the sequential sums.
+#if defined(__AVX__)
+namespace detail {
 // With one column a tile would be one chain of dependent FMAs per register (bound by the FMA
-// latency, not its throughput): the depth is split over kChains independent partial sums.
-inline constexpr int kChains = 4;
+// latency, not its throughput): the depth is split over independent partial sums, as many as
+// keep about 12 accumulators in registers (4 with AVX-512's 32 registers).
+constexpr int gemv_chains(int packs) {
+  if (kRowBlock == 8) return 4;
+  return packs >= 12 ? 1 : packs >= 6 ? 2 : packs >= 4 ? 3 : 4;
+}
+template <int chains>
+inline Pack sum_chains(const Pack* acc, int stride) noexcept {
+  if constexpr (chains == 4) return (acc[0] + acc[stride]) + (acc[2 * stride] + acc[3 * stride]);
+  else if constexpr (chains == 3) return (acc[0] + acc[stride]) + acc[2 * stride];
+  else if constexpr (chains == 2) return acc[0] + acc[stride];
+  else return acc[0];
+}
+}  // namespace detail
+
 template <int rows, int depth, int lda, bool add>
 inline void gemv(const double* __restrict a, const double* __restrict x, double* y) noexcept {
   static_assert(rows % kRowBlock == 0, "rows must be padded to whole registers");
-  static_assert(kChains == 4, "the partial sums are added as two pairs");
-  constexpr int R = rows / kRowBlock;
-  detail::Pack acc[kChains][R] = {};
-  constexpr int whole = depth / kChains * kChains;
+  constexpr int R = rows / kRowBlock, chains = detail::gemv_chains(R);
+  detail::Pack acc[chains][R] = {};
+  constexpr int whole = depth / chains * chains;
   detail::Pack al;
-  for (int l = 0; l < whole; l += kChains)
-    for (int s = 0; s < kChains; ++s)
+  for (int l = 0; l < whole; l += chains)
+#pragma GCC unroll 4
+    for (int s = 0; s < chains; ++s)
+#pragma GCC unroll 16
       for (int r = 0; r < R; ++r) {
         detail::load(al, a + lda * (l + s) + kRowBlock * r);
         acc[s][r] += al * x[l + s];
       }
   for (int s = 0; s < depth - whole; ++s)
+#pragma GCC unroll 16
     for (int r = 0; r < R; ++r) {
       detail::load(al, a + lda * (whole + s) + kRowBlock * r);
       acc[s][r] += al * x[whole + s];
     }
+#pragma GCC unroll 16
   for (int r = 0; r < R; ++r) {
-    detail::Pack sum = (acc[0][r] + acc[1][r]) + (acc[2][r] + acc[3][r]);
+    detail::Pack sum = detail::sum_chains<chains>(&acc[0][r], R);
     if (add) {
       detail::load(al, y + kRowBlock * r);
       sum += al;
@@ -76,26 +96,18 @@ inline void gemv(const double* __restrict a, const double* __restrict x, double*
     detail::store(y + kRowBlock * r, sum);
   }
 }
-#else
-template <int rows, int depth, int lda, bool add>
-inline void gemv(const double* __restrict a, const double* __restrict x, double* y) noexcept {
-  static_assert(rows % kRowBlock == 0, "rows must be padded to whole registers");
-  detail::tile<rows, depth, 1, lda, depth, rows, false, add>(a, x, y, y);
-}
-#endif
 
 // y[j] (+)= sum_l a(l, j) x[l] for j < cols: a' x with a (depth x cols, leading dimension lda)
 // read in place, one dot product per column. Any row count: it reads the QP's unpadded blocks.
-#if defined(__AVX512F__)
 // Whole registers of the column and of x, multiplied lane by lane, then the lanes and the
-// remaining rows summed: a sequential sum would run at one FMA latency per row (the transposed
-// products were 1.45x the solve time of the stored-transpose kernels that way).
+// remaining rows summed: a sequential sum would run at one FMA latency per row.
 template <int depth, int cols, int lda, bool add>
 inline void gemv_transposed(const double* __restrict a, const double* __restrict x,
                             double* __restrict y) noexcept {
   constexpr int whole = depth / kRowBlock * kRowBlock;
   for (int j = 0; j < cols; ++j) {
     detail::Pack acc{}, al, xl;
+#pragma GCC unroll 16
     for (int l = 0; l < whole; l += kRowBlock) {
       detail::load(al, a + l + lda * j);
       detail::load(xl, x + l);
@@ -108,7 +120,13 @@ inline void gemv_transposed(const double* __restrict a, const double* __restrict
   }
 }
 #else
-// summed in the order of l, as a column-by-column product with a' would
+template <int rows, int depth, int lda, bool add>
+inline void gemv(const double* __restrict a, const double* __restrict x, double* y) noexcept {
+  static_assert(rows % kRowBlock == 0, "rows must be padded to whole registers");
+  detail::tile<rows, depth, 1, lda, depth, rows, false, add>(a, x, y, y);
+}
+
+// y[j] (+)= sum_l a(l, j) x[l] for j < cols, summed in the order of l (a' x with a read in place).
 template <int depth, int cols, int lda, bool add>
 inline void gemv_transposed(const double* __restrict a, const double* __restrict x,
                             double* __restrict y) noexcept {

@@ -3,10 +3,21 @@
 // product with its accumulators in registers. Sizes and leading dimensions are template
 // parameters, so every loop is unrolled or vectorised completely.
 #include <cstring>
+#include <utility>
 
 namespace ocpgen::linalg {
 
-inline constexpr int kRowBlock = 8;  // doubles per 512-bit register
+// Doubles per vector register of the build's instruction set (chosen at build time). Operands are
+// padded to whole registers; without SIMD (1) nothing is padded, so scalar code does no padding work.
+#if defined(__AVX512F__)
+inline constexpr int kRowBlock = 8;
+#elif defined(__AVX__)
+inline constexpr int kRowBlock = 4;
+#elif defined(__SSE2__) || defined(__ARM_NEON)
+inline constexpr int kRowBlock = 2;
+#else
+inline constexpr int kRowBlock = 1;
+#endif
 inline constexpr int padded(int n) { return (n + kRowBlock - 1) / kRowBlock * kRowBlock; }
 
 namespace detail {
@@ -15,47 +26,70 @@ namespace detail {
 // cols <= kColBlock, rows a multiple of kRowBlock; b(l, j) is stored at b[l + ldb j], or at
 // b[j + ldb l] when b_transposed (b given by its transpose). c0 (leading dimension ldc0) may be c
 // itself: it is read before c is written.
-#if defined(__AVX512F__)
-// With 32 vector registers the accumulators are held as whole registers (GCC / Clang vector
-// extension): with plain arrays GCC zeroes a stack copy of them and splits 24 rows into 16 + 8.
-// Loads and stores go through memcpy (operands are not aligned); packs are passed by reference
-// only (by value they would change the ABI between targets).
+#if defined(__AVX512F__) || defined(__AVX__) || defined(__SSE2__) || defined(__ARM_NEON)
+// The accumulators are held as whole registers (GCC / Clang vector extension): with plain arrays
+// GCC zeroes a stack copy of them and splits 24 rows into 16 + 8. Loads and stores go through
+// memcpy (operands are not aligned); packs are passed by reference only (by value they would
+// change the ABI between targets).
 using Pack = double __attribute__((vector_size(kRowBlock * sizeof(double))));
-// Columns per tile. With 8 columns a tile loads each register of `a` once per 8 FMAs (4: once per
-// 4, and the loads and broadcasts bounded the 4-column tiles at ~4.2 of the ~6.4 FMA/ns this core
-// sustains), and the tiles of a lower triangle start exactly at their diagonal register block.
-// Measured on the aircraft sizes: P [B A] ~380 -> ~285 ns, H ~530 -> ~390 ns; 6 columns (24
-// accumulators at 32 rows) was no faster than 8 (32 accumulators, a few spilled).
-inline constexpr int kColBlock = 8;
 inline void load(Pack& v, const double* p) noexcept { std::memcpy(&v, p, sizeof v); }
 inline void store(double* p, const Pack& v) noexcept { std::memcpy(p, &v, sizeof v); }
+#if defined(__AVX512F__)
+// 32 registers: the whole tile height at once, 8 columns, so each register of `a` is loaded once
+// per 8 FMAs and the tiles of a lower triangle start exactly at their diagonal register block.
+inline constexpr int kColBlock = 8;
+inline constexpr int kPacksPerBlock = 1 << 20;
+#else
+// 16 registers: blocks of 3 packs x 4 columns, 12 accumulators beside the 3 packs of `a` and one
+// broadcast of b (a whole tile height of accumulators would be spilled to the stack).
+inline constexpr int kColBlock = 4;
+inline constexpr int kPacksPerBlock = 3;
+#endif
 
-template <int rows, int depth, int cols, int lda, int ldb, int ldc, bool b_transposed, bool add,
-          int ldc0 = ldc>
-inline void tile(const double* __restrict a, const double* __restrict b, const double* c0,
-                 double* c) noexcept {
-  static_assert(rows % kRowBlock == 0, "rows must be padded to whole registers");
-  constexpr int R = rows / kRowBlock;
+// One register block: R packs of rows, all in registers through the depth loop.
+template <int R, int depth, int cols, int lda, int ldb, int ldc, bool b_transposed, bool add,
+          int ldc0>
+inline void block(const double* __restrict a, const double* __restrict b, const double* c0,
+                  double* c) noexcept {
   Pack acc[cols][R];
+#pragma GCC unroll 8
   for (int j = 0; j < cols; ++j)
+#pragma GCC unroll 8
     for (int r = 0; r < R; ++r) {
       acc[j][r] = Pack{};
       if (add) load(acc[j][r], c0 + kRowBlock * r + ldc0 * j);
     }
   for (int l = 0; l < depth; ++l) {
     Pack al[R];
+#pragma GCC unroll 8
     for (int r = 0; r < R; ++r) load(al[r], a + lda * l + kRowBlock * r);
+#pragma GCC unroll 8
     for (int j = 0; j < cols; ++j) {
       const double blj = b_transposed ? b[j + ldb * l] : b[l + ldb * j];
+#pragma GCC unroll 8
       for (int r = 0; r < R; ++r) acc[j][r] += al[r] * blj;
     }
   }
+#pragma GCC unroll 8
   for (int j = 0; j < cols; ++j)
+#pragma GCC unroll 8
     for (int r = 0; r < R; ++r) store(c + kRowBlock * r + ldc * j, acc[j][r]);
 }
+
+template <int rows, int depth, int cols, int lda, int ldb, int ldc, bool b_transposed, bool add,
+          int ldc0 = ldc>
+inline void tile(const double* __restrict a, const double* __restrict b, const double* c0,
+                 double* c) noexcept {
+  static_assert(rows % kRowBlock == 0, "rows must be padded to whole registers");
+  constexpr int P = rows / kRowBlock, B = kPacksPerBlock;
+  [&]<int... I>(std::integer_sequence<int, I...>) {
+    (block<(P - B * I < B ? P - B * I : B), depth, cols, lda, ldb, ldc, b_transposed, add, ldc0>(
+         a + kRowBlock * B * I, b, c0 + kRowBlock * B * I, c + kRowBlock * B * I),
+     ...);
+  }(std::make_integer_sequence<int, (P + B - 1) / B>{});
+}
 #else
-// With 16 (or 8) vector registers the accumulators of a tile do not fit anyway; GCC's vectoriser
-// does better on plain loops than on register packs (AVX2: 1.45x slower with packs of 4).
+// Without SIMD: plain loops over unpadded rows.
 inline constexpr int kColBlock = 4;
 template <int rows, int depth, int cols, int lda, int ldb, int ldc, bool b_transposed, bool add,
           int ldc0 = ldc>
