@@ -122,7 +122,7 @@ FAULT_FAMILY(Integrations, integration_cases);
 struct SqpBudget {
   std::string name;
   double tick;    // seconds per clock reading; 0: no clock
-  double budget;  // RtiOptions::sqp_time_budget
+  double budget;  // SqpOptions::time_budget
   int max_iterations;
   Status expected;
   int min_iterations, max_iterations_taken;  // the iterations it may take before it stops
@@ -140,22 +140,22 @@ TEST_P(SqpPastItsBudget, StopsWithItsStatusAndAFiniteIterateAndTheNextRtiStepRec
   const auto du_max = solver->du_max(0);
   fake_time = 0.0;
   fake_tick = b.tick;
-  solver->options().clock = b.tick > 0.0 ? fake_clock : nullptr;
-  solver->options().sqp_time_budget = b.budget;
-  solver->options().sqp_max_iterations = b.max_iterations;
+  solver->sqp_options().clock = b.tick > 0.0 ? fake_clock : nullptr;
+  solver->sqp_options().time_budget = b.budget;
+  solver->sqp_options().max_iterations = b.max_iterations;
   const Status s = solver->sqp(x);
   EXPECT_EQ(s, b.expected) << ocpgen::to_string(s);
-  EXPECT_EQ(solver->stats().status, b.expected);
-  EXPECT_GE(solver->stats().sqp_iterations, b.min_iterations);
-  EXPECT_LE(solver->stats().sqp_iterations, b.max_iterations_taken);
-  EXPECT_TRUE(std::isfinite(solver->stats().kkt_residual));
+  EXPECT_EQ(solver->sqp_stats().status, b.expected);
+  EXPECT_GE(solver->sqp_stats().iterations, b.min_iterations);
+  EXPECT_LE(solver->sqp_stats().iterations, b.max_iterations_taken);
+  EXPECT_TRUE(std::isfinite(solver->sqp_stats().kkt_residual));
   for (int k = 0; k <= N; ++k) {
     for (const double v : solver->state(k)) ASSERT_TRUE(std::isfinite(v)) << "node " << k;
   }
   expect_applicable(solver->control(0), du_max, "the SQP's first control");
-  solver->options() = ocpgen::RtiOptions{};
+  solver->sqp_options() = ocpgen::SqpOptions{};
   const Control after = recover(*solver, x);
-  if (solver->stats().sqp_iterations == 0) {
+  if (solver->sqp_stats().iterations == 0) {
     // A deadline is a failure: the integrators start cold, as a fresh solver's do. A capped SQP
     // keeps their warm starts, which moves the next linearisation by the collocation tolerance.
     auto fresh = trimmed_solver();
@@ -187,10 +187,10 @@ const flight::Trim& trim() {
 
 std::unique_ptr<Solver> trimmed_solver() {
   auto solver = std::make_unique<Solver>();
-  const double speed = trim().state[flight::idx::v];
+  const double speed = trim().state[flight::StateIndex::v];
   for (int k = 0; k <= N; ++k) {
     State x = trim().state;
-    x[flight::idx::p] = speed * ::aircraft::Model::dt * k;
+    x[flight::StateIndex::p] = speed * ::aircraft::Model::dt * k;
     solver->set_x_ref(k, x);
     solver->set_state_guess(k, x);
     if (k < N) solver->set_control_guess(k, trim().control);
@@ -202,12 +202,12 @@ State perturbed_trim() {
   State x = trim().state;
   const double c = std::cos(10.0 * M_PI / 180.0), s = std::sin(10.0 * M_PI / 180.0);
   for (int i = 0; i < 3; ++i) {
-    const double e2 = x[flight::idx::e2 + i], e3 = x[flight::idx::e3 + i];
-    x[flight::idx::e2 + i] = c * e2 + s * e3;
-    x[flight::idx::e3 + i] = -s * e2 + c * e3;
+    const double e2 = x[flight::StateIndex::e2 + i], e3 = x[flight::StateIndex::e3 + i];
+    x[flight::StateIndex::e2 + i] = c * e2 + s * e3;
+    x[flight::StateIndex::e3 + i] = -s * e2 + c * e3;
   }
-  x[flight::idx::v] += 2.0;
-  x[flight::idx::omega + 1] = 0.05;
+  x[flight::StateIndex::v] += 2.0;
+  x[flight::StateIndex::omega + 1] = 0.05;
   return x;
 }
 
@@ -222,7 +222,7 @@ void closed_loop_step(Solver& solver, State& x, double& t) {
   solver.shift();
   for (int k = 0; k <= N; ++k) {
     State r = solver.x_ref(k);
-    r[flight::idx::p] += trim().state[flight::idx::v] * dt;
+    r[flight::StateIndex::p] += trim().state[flight::StateIndex::v] * dt;
     solver.set_x_ref(k, r);
   }
 }
