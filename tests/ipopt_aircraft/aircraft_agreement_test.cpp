@@ -169,7 +169,7 @@ Outcome expect_sqp_reaches_ipopt(const Case& c, const char* label,
   const auto b = agreement::trajectory_of(*sqp);
   const agreement::Comparison d = agreement::compare<Model>(a, b, c.p);
   std::printf("%s: Ipopt %d iterations %.3f s CPU, f = %.12g; SQP %d iterations (%d with curvature, "
-              "%ld projected, %ld Gauss-Newton fallbacks), KKT %.2e; primal %.2e, objective %.2e, %d active rows, "
+              "%d projected, %d Gauss-Newton fallbacks), KKT %.2e; primal %.2e, objective %.2e, %d active rows, "
               "%zu differ\n",
               label, out.ipopt.iterations, out.ipopt.cpu_time, out.ipopt.objective, sqp->sqp_stats().iterations,
               sqp->sqp_stats().curvature_steps, sqp->sqp_stats().curvature_projections, sqp->sqp_stats().curvature_fallbacks,
