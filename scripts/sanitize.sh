@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The parts of the test suite that matter under AddressSanitizer and UndefinedBehaviorSanitizer,
 # in their own build folder (build-asan): the generator (expressions, AD, emitter, model files,
-# CLI), the QP solver, the integrators, the RTI driver and the generated aircraft solver with its
-# fault matrix. Left out: the closed-loop flights and the Ipopt comparisons (minutes each
+# CLI), the QP solver and its residual, the integrators with their second derivatives, the NLP
+# layer with the RTI and SQP solvers and the generated aircraft solver with its fault matrix. Left out: the closed-loop flights and the Ipopt comparisons (minutes each
 # uninstrumented; they exercise the same runtime code as the tests kept). Any sanitizer report
 # aborts its test (-fno-sanitize-recover=all), so the run passes only clean.
 #   usage: scripts/sanitize.sh [build folder, default build-asan]
@@ -12,12 +12,15 @@ build=${1:-build-asan}
 jobs=$(nproc)
 
 targets=(
-  expr_graph_test ad_derivative_test emit_text_test
-  model_parser_test model_errors_test model_lowering_test model_aircraft_test model_cpp_names_test cli_test
+  expr_graph_test ad_derivative_test emit_text_test emit_aircraft_model_api_test
+  model_parser_test model_errors_test model_lowering_test model_aircraft_test model_cpp_names_test
+  model_builtins_test cli_test
   qp_aircraft_test qp_failure_modes_test qp_aircraft_rti_test qp_no_allocation_test qp_infeasibility_test
+  qp_residual_test
   integrator_sensitivity_test integrator_order_test integrator_stiffness_test integrator_history_test
+  integrator_second_derivatives_test
   rti_lq_test rti_sqp_test rti_curvature_test rti_exact_hessian_test rti_failure_test
-  rti_closed_loop_test rti_allocation_test
+  rti_closed_loop_test rti_allocation_test rti_nlp_layer_test
   generated_in_sync_test generated_aircraft_solver_test generated_fault_matrix_test
 )
 

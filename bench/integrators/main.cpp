@@ -1,4 +1,4 @@
-// The integrator study on the aircraft (issue 5, spec "stiffness" and its accuracy table).
+// The integrator study on the aircraft (the spec's "stiffness" and its accuracy table).
 //   bench_integrators [google benchmark flags]     time per interval with sensitivities, every
 //                                                 option, with its accuracy as counters
 //   bench_integrators --accuracy                  the accuracy and stability table (Markdown)

@@ -1,4 +1,4 @@
-# The acceptance tests for correctness (issue 6): the generated solvers' full SQP against the Ipopt
+# The acceptance tests for correctness: the generated solvers' full SQP against the Ipopt
 # reference on the same NLP, and Ipopt's derivative checker on it. The aircraft uses the committed
 # generated/aircraft and the simulator's runtime data; the cart-pole is generated at build time.
 if(TARGET aircraft_solver AND TARGET sim_run)

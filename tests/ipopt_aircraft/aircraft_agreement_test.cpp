@@ -1,4 +1,4 @@
-// The project's acceptance tests for correctness on the aircraft (issue 6): Ipopt's derivative
+// The project's acceptance tests for correctness on the aircraft: Ipopt's derivative
 // checker accepts the exact first derivatives of the aircraft NLP, and the generated solver's full
 // SQP converges to Ipopt's optimum in four situations of docs/spec/scenarios.md, with the runtime
 // data the simulator gives the controller (sim/control/runtime_data.hpp): straight flight from

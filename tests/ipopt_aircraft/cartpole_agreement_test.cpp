@@ -1,4 +1,4 @@
-// The acceptance tests of issue 6 on the second model, the cart-pole of models/cartpole.ocp
+// The acceptance tests for correctness on the second model, the cart-pole of models/cartpole.ocp
 // (generated at build time), so nothing is tuned to the aircraft alone: Ipopt's derivative
 // checker accepts the NLP's derivatives, and the generated solver's full SQP converges to Ipopt's
 // optimum when balancing near upright, swinging up with the force bound active, past the soft
