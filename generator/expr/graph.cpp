@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <bit>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -105,10 +106,23 @@ Expr Graph::make(Op op, Expr a, Expr b, Expr c) {
   return adopt(simplify(op, args[0], args[1], args[2]));
 }
 
+namespace {
+
+bool is_neg(const Expr& e) { return e.op() == Op::neg; }
+
+}  // namespace
+
 // Local rewrites; operands are nodes of this graph or literals, not all constant. Each rewrite returns an
 // existing operand or calls make() on strictly smaller terms, so rewriting terminates.
 Expr Graph::simplify(Op op, Expr a, Expr b, Expr c) {
-  const auto is_neg = [](const Expr& e) { return e.op() == Op::neg; };
+  // The two rewriters handle disjoint ops, so trying one after the other keeps every rule's order.
+  if (std::optional<Expr> r = rewrite_arithmetic(op, a, b)) return *r;
+  if (std::optional<Expr> r = rewrite_other(op, a, b, c)) return *r;
+  return intern_operands(op, a, b, c);
+}
+
+// The rewrites of +, -, * and /; nullopt where none applies.
+std::optional<Expr> Graph::rewrite_arithmetic(Op op, Expr a, Expr b) {
   switch (op) {
     case Op::add:
       if (a.is_constant(0.0)) return b;
@@ -129,21 +143,34 @@ Expr Graph::simplify(Op op, Expr a, Expr b, Expr c) {
       if (a.is_constant(-1.0)) return make(Op::neg, b);
       if (b.is_constant(-1.0)) return make(Op::neg, a);
       if (is_neg(a) && is_neg(b)) return make(Op::mul, a.operand(0), b.operand(0));
-      for (const auto& [flag, other] : {std::pair{a, b}, std::pair{b, a}}) {
-        // other * select(c, 1, 0) = select(c, other, 0): keeps NaN of an inactive branch out.
-        if (flag.op() == Op::select && flag.operand(1).is_constant() && flag.operand(2).is_constant()) {
-          const double t = flag.operand(1).constant_value(), f = flag.operand(2).constant_value();
-          if ((t == 0.0 || t == 1.0) && (f == 0.0 || f == 1.0)) {
-            return make(Op::select, flag.operand(0), t == 1.0 ? other : Expr(0.0), f == 1.0 ? other : Expr(0.0));
-          }
-        }
-      }
-      break;
+      return rewrite_flag_product(a, b);
     case Op::div:
       if (b.is_constant(1.0)) return a;
       if (b.is_constant(-1.0)) return make(Op::neg, a);
       if (a.is_constant(0.0)) return constant(0.0);
       break;
+    default:
+      break;
+  }
+  return std::nullopt;
+}
+
+// other * select(c, 1, 0) = select(c, other, 0): keeps NaN of an inactive branch out.
+std::optional<Expr> Graph::rewrite_flag_product(Expr a, Expr b) {
+  for (const auto& [flag, other] : {std::pair{a, b}, std::pair{b, a}}) {
+    if (flag.op() == Op::select && flag.operand(1).is_constant() && flag.operand(2).is_constant()) {
+      const double t = flag.operand(1).constant_value(), f = flag.operand(2).constant_value();
+      if ((t == 0.0 || t == 1.0) && (f == 0.0 || f == 1.0)) {
+        return make(Op::select, flag.operand(0), t == 1.0 ? other : Expr(0.0), f == 1.0 ? other : Expr(0.0));
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+// The rewrites of the remaining ops (neg, pow, abs, min, max, comparisons, select); nullopt where none applies.
+std::optional<Expr> Graph::rewrite_other(Op op, Expr a, Expr b, Expr c) {
+  switch (op) {
     case Op::neg:
       if (is_neg(a)) return a.operand(0);
       if (a.op() == Op::sub) return make(Op::sub, a.operand(1), a.operand(0));
@@ -174,6 +201,11 @@ Expr Graph::simplify(Op op, Expr a, Expr b, Expr c) {
     default:
       break;
   }
+  return std::nullopt;
+}
+
+// The node for an expression no rewrite applies to, with commutative operands in a canonical order.
+Expr Graph::intern_operands(Op op, Expr a, Expr b, Expr c) {
   Expr operands[3] = {adopt(a), arity(op) > 1 ? adopt(b) : b, arity(op) > 2 ? adopt(c) : c};
   if (op_info(op).commutative && operands[1].id() < operands[0].id()) std::swap(operands[0], operands[1]);
   Node n;

@@ -17,6 +17,7 @@
 //   graph of the first graph expression it is combined with. A default-constructed Expr is 0.
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -120,6 +121,10 @@ class Graph {
   };
   Expr intern(const Node& node);
   Expr simplify(Op op, Expr a, Expr b, Expr c);
+  std::optional<Expr> rewrite_arithmetic(Op op, Expr a, Expr b);
+  std::optional<Expr> rewrite_flag_product(Expr a, Expr b);
+  std::optional<Expr> rewrite_other(Op op, Expr a, Expr b, Expr c);
+  Expr intern_operands(Op op, Expr a, Expr b, Expr c);
 
   void check_room() const;
 

@@ -16,6 +16,9 @@ namespace {
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
+// An option's value for row k: a scalar option applies to every row.
+Expr option_entry(const Value& v, std::size_t k) { return v.m[v.is_scalar() ? 0 : static_cast<int>(k)]; }
+
 }  // namespace
 
 std::vector<Lowering::Row> Lowering::relation_rows(const Node& relation, int order, const std::string& what,
@@ -83,79 +86,104 @@ void Lowering::lower_constraint(const Statement& s, int order, const std::string
   Matrix shape;
   std::vector<Row> rows = relation_rows(*s.value, order, what, shape);
   if (rows.empty()) return;
-  // An option is a scalar or one value per row, and depends on parameters only.
-  auto option = [&](const std::optional<Node>& node, const char* label, double fallback) -> std::optional<Value> {
-    if (!node) return Value::scalar(fallback);
-    Value v = eval(*node, order);
-    if (!v.ok) return std::nullopt;
-    if (!v.is_scalar() && v.m.size() != static_cast<int>(rows.size())) {
-      diagnostics_.error(node->where, fmt::format("dimension mismatch in the {} of {}: {} rows and {}", label, what,
-                                                  rows.size(), v.shape()));
-      return std::nullopt;
-    }
-    if (!parameters_only(v, node->where, fmt::format("the {} of {}", label, what))) return std::nullopt;
-    return v;
-  };
-  auto backoff = option(s.backoff, "back-off", 0.0);
-  auto l1 = option(s.l1, "l1 weight", 0.0);
-  auto l2 = option(s.l2, "l2 weight", 0.0);
-  auto when = option(s.when, "condition", 1.0);
-  if (!backoff || !l1 || !l2 || !when) return;
-  if (s.soft && !s.l1 && !s.l2) {
-    diagnostics_.error(s.where, fmt::format("soft {} needs a slack weight (l1 or l2)", what));
-    return;
-  }
-  if (!s.soft && (s.l1 || s.l2)) {
-    diagnostics_.error(s.l1 ? s.l1->where : s.l2->where, fmt::format("slack weights need a soft constraint: 'soft constraint {}'", name));
-    return;
-  }
-  auto at = [](const Value& v, std::size_t k) { return v.m[v.is_scalar() ? 0 : static_cast<int>(k)]; };
-  if (s.terminal) {
-    for (const Row& r : rows) {
-      if (dependence_->of(r.h).u) {
-        diagnostics_.error(s.value->where, fmt::format("terminal {} depends on controls", what));
-        return;
-      }
-    }
-  }
+  const std::optional<ConstraintOptions> options = constraint_options(s, rows.size(), what, order);
+  if (!options) return;
+  if (!constraint_kind_valid(s, rows, name, what)) return;
   reserve_rows(rows.size(), s.where);
   ocp::ConstraintRows& out = s.terminal ? problem_.terminal_constraints : problem_.stage_constraints;
   for (std::size_t k = 0; k < rows.size(); ++k) {
     Row r = rows[k];
-    if (s.backoff) {
-      // The normalised, backed-off form of the spec: h / ((1 - eps) hmax) <= 1, h / ((1 + eps) hmin) >= 1.
-      bool has_lower = !r.lower.is_constant(-infinity), has_upper = !r.upper.is_constant(infinity);
-      if (has_lower == has_upper) {
-        diagnostics_.error(s.backoff->where, fmt::format("a back-off needs a one-sided constraint ({})", what));
-        return;
-      }
-      Expr limit = has_upper ? r.upper : r.lower;
-      if (limit.is_constant() && limit.constant_value() <= 0) {
-        diagnostics_.error(s.backoff->where, fmt::format("a back-off needs a positive limit, {} has {}", what,
-                                                         limit.constant_value()));
-        return;
-      }
-      Expr eps = at(*backoff, k);
-      r.h = r.h / ((has_upper ? 1.0 - eps : 1.0 + eps) * limit);
-      (has_upper ? r.upper : r.lower) = 1.0;
-    }
+    if (s.backoff && !back_off(s, options->backoff, k, what, r)) return;
     if (s.when) {
-      r.lower = expr::select(at(*when, k), r.lower, -infinity);
-      r.upper = expr::select(at(*when, k), r.upper, infinity);
+      r.lower = expr::select(option_entry(options->when, k), r.lower, -infinity);
+      r.upper = expr::select(option_entry(options->when, k), r.upper, infinity);
     }
-    auto& graph = *problem_.graph;
-    out.h.push_back(graph.adopt(r.h));
-    out.lower.push_back(graph.adopt(r.lower));
-    out.upper.push_back(graph.adopt(r.upper));
-    out.soft.push_back(s.soft);
-    if (s.soft) {
-      out.z_lower.push_back(graph.adopt(at(*l1, k)));
-      out.z_upper.push_back(graph.adopt(at(*l1, k)));
-      out.Z_lower.push_back(graph.adopt(at(*l2, k)));
-      out.Z_upper.push_back(graph.adopt(at(*l2, k)));
-    }
+    append_constraint_row(s, *options, k, r, out);
     out.row_names.push_back(row_name(name, shape, static_cast<int>(k)));
     out.row_statements.push_back(s.name);
+  }
+}
+
+// An option is a scalar or one value per row, and depends on parameters only.
+std::optional<Value> Lowering::constraint_option(const std::optional<Node>& node, const char* label, double fallback,
+                                                 std::size_t rows, const std::string& what, int order) {
+  if (!node) return Value::scalar(fallback);
+  Value v = eval(*node, order);
+  if (!v.ok) return std::nullopt;
+  if (!v.is_scalar() && v.m.size() != static_cast<int>(rows)) {
+    diagnostics_.error(node->where, fmt::format("dimension mismatch in the {} of {}: {} rows and {}", label, what,
+                                                rows, v.shape()));
+    return std::nullopt;
+  }
+  if (!parameters_only(v, node->where, fmt::format("the {} of {}", label, what))) return std::nullopt;
+  return v;
+}
+
+// All four options are evaluated before any failure stops the constraint, so each reports its errors.
+std::optional<Lowering::ConstraintOptions> Lowering::constraint_options(const Statement& s, std::size_t rows,
+                                                                        const std::string& what, int order) {
+  auto backoff = constraint_option(s.backoff, "back-off", 0.0, rows, what, order);
+  auto l1 = constraint_option(s.l1, "l1 weight", 0.0, rows, what, order);
+  auto l2 = constraint_option(s.l2, "l2 weight", 0.0, rows, what, order);
+  auto when = constraint_option(s.when, "condition", 1.0, rows, what, order);
+  if (!backoff || !l1 || !l2 || !when) return std::nullopt;
+  return ConstraintOptions{*backoff, *l1, *l2, *when};
+}
+
+// Slack weights go with soft constraints only, and a terminal constraint cannot depend on controls.
+bool Lowering::constraint_kind_valid(const Statement& s, const std::vector<Row>& rows, const std::string& name,
+                                     const std::string& what) {
+  if (s.soft && !s.l1 && !s.l2) {
+    diagnostics_.error(s.where, fmt::format("soft {} needs a slack weight (l1 or l2)", what));
+    return false;
+  }
+  if (!s.soft && (s.l1 || s.l2)) {
+    diagnostics_.error(s.l1 ? s.l1->where : s.l2->where, fmt::format("slack weights need a soft constraint: 'soft constraint {}'", name));
+    return false;
+  }
+  if (s.terminal) {
+    for (const Row& r : rows) {
+      if (dependence_->of(r.h).u) {
+        diagnostics_.error(s.value->where, fmt::format("terminal {} depends on controls", what));
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// The normalised, backed-off form of the spec: h / ((1 - eps) hmax) <= 1, h / ((1 + eps) hmin) >= 1.
+bool Lowering::back_off(const Statement& s, const Value& backoff, std::size_t k, const std::string& what, Row& r) {
+  bool has_lower = !r.lower.is_constant(-infinity), has_upper = !r.upper.is_constant(infinity);
+  if (has_lower == has_upper) {
+    diagnostics_.error(s.backoff->where, fmt::format("a back-off needs a one-sided constraint ({})", what));
+    return false;
+  }
+  Expr limit = has_upper ? r.upper : r.lower;
+  if (limit.is_constant() && limit.constant_value() <= 0) {
+    diagnostics_.error(s.backoff->where, fmt::format("a back-off needs a positive limit, {} has {}", what,
+                                                     limit.constant_value()));
+    return false;
+  }
+  Expr eps = option_entry(backoff, k);
+  r.h = r.h / ((has_upper ? 1.0 - eps : 1.0 + eps) * limit);
+  (has_upper ? r.upper : r.lower) = 1.0;
+  return true;
+}
+
+// Row k's expressions, moved into the problem's graph, with its slack weights if soft.
+void Lowering::append_constraint_row(const Statement& s, const ConstraintOptions& options, std::size_t k,
+                                     const Row& r, ocp::ConstraintRows& out) {
+  auto& graph = *problem_.graph;
+  out.h.push_back(graph.adopt(r.h));
+  out.lower.push_back(graph.adopt(r.lower));
+  out.upper.push_back(graph.adopt(r.upper));
+  out.soft.push_back(s.soft);
+  if (s.soft) {
+    out.z_lower.push_back(graph.adopt(option_entry(options.l1, k)));
+    out.z_upper.push_back(graph.adopt(option_entry(options.l1, k)));
+    out.Z_lower.push_back(graph.adopt(option_entry(options.l2, k)));
+    out.Z_upper.push_back(graph.adopt(option_entry(options.l2, k)));
   }
 }
 

@@ -36,6 +36,10 @@ class Lowering {
     expr::Expr lower, h, upper;
   };
 
+  struct ConstraintOptions {
+    Value backoff, l1, l2, when;  // each a scalar or one value per row
+  };
+
   struct LimitReached {};  // thrown after a limit's error is reported: lowering stops there
 
   // declarations and passes (lower_statements.cpp)
@@ -56,6 +60,16 @@ class Lowering {
   void lower_loop(const Statement& s, int order, const std::string& suffix);
   void finish();
   std::vector<Row> relation_rows(const Node& relation, int order, const std::string& what, expr::Matrix& shape);
+  // constraint pieces (lower_constraints.cpp)
+  std::optional<Value> constraint_option(const std::optional<Node>& node, const char* label, double fallback,
+                                         std::size_t rows, const std::string& what, int order);
+  std::optional<ConstraintOptions> constraint_options(const Statement& s, std::size_t rows, const std::string& what,
+                                                      int order);
+  bool constraint_kind_valid(const Statement& s, const std::vector<Row>& rows, const std::string& name,
+                             const std::string& what);
+  bool back_off(const Statement& s, const Value& backoff, std::size_t k, const std::string& what, Row& r);
+  void append_constraint_row(const Statement& s, const ConstraintOptions& options, std::size_t k, const Row& r,
+                             ocp::ConstraintRows& out);
 
   // expressions (lower.cpp)
   Value eval(const Node& n, int order);

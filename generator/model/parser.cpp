@@ -138,68 +138,78 @@ class Parser {
     if (!at(TokenKind::identifier)) error(first, fmt::format("expected a statement, found {}", describe(first)));
     const std::string word = first.text;
     if (word == "include") return include(out);
+    if (word == "for") return loop(out);
+    if (word == "discretization") return discretization(out);
     Statement s;
     s.where = first.where;
     if (word == "const" || word == "let" || word == "der") {
-      take();
-      s.kind = word == "const" ? Statement::Kind::constant
-               : word == "let" ? Statement::Kind::let
-                               : Statement::Kind::der;
-      named(s, word != "der");
-      expect(TokenKind::assign, "'='");
-      s.value = expression();
+      definition(s, word);
     } else if (word == "param" || word == "state" || word == "control") {
-      take();
-      s.kind = word == "param" ? Statement::Kind::parameter
-               : word == "state" ? Statement::Kind::state
-                                 : Statement::Kind::control;
-      named(s, true);
-      if (at(TokenKind::lbracket)) dims(s);
-      if (s.kind == Statement::Kind::parameter) {
-        expect(TokenKind::assign, "'=' and the parameter's default");
-        s.value = expression();
-      }
-    } else if (word == "for") {
-      return loop(out);
-    } else if (word == "discretization") {
-      return discretization(out);
+      declaration(s, word);
     } else if (word == "bound") {
       take();
       s.kind = Statement::Kind::bound;
       s.value = expression();
     } else {
-      if (word == "terminal") {
-        take();
-        s.terminal = true;
-      }
-      if (at_word("soft")) {
-        take();
-        s.soft = true;
-      }
-      if (at_word("cost") && !s.soft) {
-        take();
-        s.kind = Statement::Kind::cost;
-        named(s, true);
-        expect(TokenKind::assign, "'='");
-        s.value = expression();
-        expect_word("weight");
-        s.weight = expression();
-      } else if (at_word("constraint")) {
-        take();
-        s.kind = Statement::Kind::constraint;
-        named(s, true);
-        expect(TokenKind::colon, "':'");
-        s.value = expression();
-        constraint_options(s);
-      } else {
-        std::string hint = at(TokenKind::identifier) ? closest_name(peek().text, statement_words) : "";
-        error(peek(), fmt::format("expected a statement (const, param, state, control, let, der, cost, "
-                                  "constraint, bound, for, discretization, include), found {}{}",
-                                  describe(peek()), hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint)));
-      }
+      cost_or_constraint(s);
     }
     s.comment = end_of_statement();
     out.push_back(std::move(s));
+  }
+  // const, let and der: a name (der's names a state), '=' and the value.
+  void definition(Statement& s, const std::string& word) {
+    take();
+    s.kind = word == "const" ? Statement::Kind::constant
+             : word == "let" ? Statement::Kind::let
+                             : Statement::Kind::der;
+    named(s, word != "der");
+    expect(TokenKind::assign, "'='");
+    s.value = expression();
+  }
+  // param, state and control: a name, optional dimensions and, for a parameter, its default.
+  void declaration(Statement& s, const std::string& word) {
+    take();
+    s.kind = word == "param" ? Statement::Kind::parameter
+             : word == "state" ? Statement::Kind::state
+                               : Statement::Kind::control;
+    named(s, true);
+    if (at(TokenKind::lbracket)) dims(s);
+    if (s.kind == Statement::Kind::parameter) {
+      expect(TokenKind::assign, "'=' and the parameter's default");
+      s.value = expression();
+    }
+  }
+  // [terminal] [soft] cost or constraint; any other word is reported here, with a "did you mean".
+  void cost_or_constraint(Statement& s) {
+    if (at_word("terminal")) {
+      take();
+      s.terminal = true;
+    }
+    if (at_word("soft")) {
+      take();
+      s.soft = true;
+    }
+    if (at_word("cost") && !s.soft) {
+      take();
+      s.kind = Statement::Kind::cost;
+      named(s, true);
+      expect(TokenKind::assign, "'='");
+      s.value = expression();
+      expect_word("weight");
+      s.weight = expression();
+    } else if (at_word("constraint")) {
+      take();
+      s.kind = Statement::Kind::constraint;
+      named(s, true);
+      expect(TokenKind::colon, "':'");
+      s.value = expression();
+      constraint_options(s);
+    } else {
+      std::string hint = at(TokenKind::identifier) ? closest_name(peek().text, statement_words) : "";
+      error(peek(), fmt::format("expected a statement (const, param, state, control, let, der, cost, "
+                                "constraint, bound, for, discretization, include), found {}{}",
+                                describe(peek()), hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint)));
+    }
   }
 
   void named(Statement& s, bool declares) {
