@@ -2,8 +2,9 @@
 # The parts of the test suite that matter under AddressSanitizer and UndefinedBehaviorSanitizer,
 # in their own build folder (build-asan): the generator (expressions, AD, emitter, model files,
 # CLI), the QP solver and its residual, the integrators with their second derivatives, the NLP
-# layer with the RTI and SQP solvers and the generated aircraft solver with its fault matrix. Left out: the closed-loop flights and the Ipopt comparisons (minutes each
-# uninstrumented; they exercise the same runtime code as the tests kept). Any sanitizer report
+# layer with the RTI and SQP solvers and the generated aircraft solver with its fault matrix. Left
+# out: the closed-loop flights and the Ipopt comparisons (minutes each uninstrumented; they
+# exercise the same runtime code as the tests kept). Any sanitizer report
 # aborts its test (-fno-sanitize-recover=all), so the run passes only clean.
 #   usage: scripts/sanitize.sh [build folder, default build-asan]
 set -euo pipefail
