@@ -10,14 +10,14 @@ namespace rti_vs_nmpc {
 
 using Model = ::aircraft::Model;
 
-// Node 0's parameters written by the generated solver's named setters, through the function both
-// controllers use (node_parameters.hpp).
+// Node 0's parameters from the node data, by the translation both controllers use
+// (node_parameters.hpp), without a solver to hold them.
 struct StageCostMeter::Translator {
-  std::unique_ptr<::aircraft::Solver> solver = std::make_unique<::aircraft::Solver>();
+  std::array<double, Model::np> p{};
 
   const std::array<double, Model::np>& parameters(const flight::NodeData& d) {
-    flight::set_node_parameters(*solver, 0, d);
-    return solver->parameters(0);
+    flight::model_node_data(d).to_parameters(p);
+    return p;
   }
 };
 
