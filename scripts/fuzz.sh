@@ -37,6 +37,8 @@ artifacts=$build/fuzz_artifacts
 rm -rf "$artifacts"
 mkdir -p "$corpus" "$artifacts"
 log=$build/fuzz.log
+fuzzer=$build/generator/model/ocpgen_fuzz_parser
+[[ -x $fuzzer ]] || { echo "fuzz: $fuzzer was not built" >&2; exit 1; }
 seeds=("$root/models" "$root/tests/model/bad")
 if [[ -d $root/tests/fuzz/corpus ]]; then seeds+=("$root/tests/fuzz/corpus"); fi
 
@@ -44,19 +46,21 @@ if [[ -d $root/tests/fuzz/corpus ]]; then seeds+=("$root/tests/fuzz/corpus"); fi
 # runaway memory or time for one input into a failure; -error_exitcode makes any report fail.
 set +e
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
-  "$build/generator/ocpgen_fuzz_parser" -max_total_time="$seconds" -max_len=16384 -rss_limit_mb=2048 -timeout=10 \
+  "$fuzzer" -max_total_time="$seconds" -max_len=16384 -rss_limit_mb=2048 -timeout=10 \
   -error_exitcode=77 -timeout_exitcode=78 -print_final_stats=1 -artifact_prefix="$artifacts/" \
   "$corpus" "${seeds[@]}" > "$log" 2>&1
 status=$?
 set -e
 
-executions=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
-final=$(grep -E '^#[0-9]+' "$log" | tail -1)
+# Each figure is optional here (a run that failed early prints none), hence the `|| true`s under
+# pipefail: the verdict below must still be reached and printed.
+executions=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1 || true)
+final=$(grep -E '^#[0-9]+' "$log" | tail -1 || true)
 cov=$(grep -o 'cov: [0-9]*' <<< "$final" | grep -o '[0-9]*' || true)
 ft=$(grep -o 'ft: [0-9]*' <<< "$final" | grep -o '[0-9]*' || true)
 inputs=$(find "$corpus" -type f | wc -l)
 if (( status != 0 )) || grep -qE 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error:|SUMMARY: ' "$log"; then
-  grep -E -A30 'ERROR: |runtime error:|==[0-9]+==' "$log" | head -80 >&2
+  { grep -E -A30 'ERROR: |runtime error:|==[0-9]+==' "$log" || tail -n 20 "$log"; } | head -80 >&2
   echo "fuzz: FAILED after ${executions:-?} executions (exit $status); the input is in $artifacts/, the log in $log" >&2
   exit 1
 fi
