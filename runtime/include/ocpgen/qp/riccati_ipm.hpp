@@ -78,6 +78,12 @@ class RiccatiIpm {
   IpmOptions& options() noexcept { return options_; }
   const IpmOptions& options() const noexcept { return options_; }
   const IpmStats& stats() const noexcept { return stats_; }
+  // K of the last factorisation's first stage (du_0 = K dx_0 + k): the derivative of the QP's
+  // first control in x0, with the inequalities weighted as at the last iterate; the tangential
+  // predictor of the advanced-step RTI.
+  Mat<nu, nx> first_stage_gain() const noexcept {
+    return Kt_[0].template topRows<nx>().transpose();
+  }
 
  private:
   using VecX = Vec<nx>;
