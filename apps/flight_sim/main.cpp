@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,13 +31,18 @@ const std::vector<std::string> paper_scenarios{"uturn", "flip", "aileron-failure
 
 const std::vector<std::string> controllers{"nmpc", "hold-trim"};
 
+const std::map<std::string, ocpgen::RtiScheme> schemes{{"standard", ocpgen::RtiScheme::standard},
+                                                       {"advanced-step", ocpgen::RtiScheme::advanced_step}};
+
 // The campaign mode: every scenario's shard of runs, one JSON file each under <out>/runs.
 int fly_campaigns(const std::vector<std::string>& names, const flight::ScenarioCommandLine& command_line,
-                  const flight::CampaignOptions& campaign, const flight::SimulationOptions& options) {
+                  const flight::CampaignOptions& campaign, const flight::SimulationOptions& options,
+                  const flight::RtiControllerOptions& rti) {
   int flown = 0;
+  const auto make = [&] { return flight::make_nmpc_controller(rti); };
   for (const std::string& name : names) {
     const flight::Scenario sc = flight::load_scenario(command_line.scenarios_dir / (name + ".scn"));
-    flown += flight::fly_campaign_shard(sc, campaign, options, command_line.out_dir, flight::make_nmpc_controller);
+    flown += flight::fly_campaign_shard(sc, campaign, options, command_line.out_dir, make);
   }
   fmt::print("campaign shard {}/{}: {} runs written to {}\n", campaign.shard, campaign.shards, flown,
              (command_line.out_dir / "runs").string());
@@ -76,13 +82,14 @@ flight::ScenarioSummary fly_one(const flight::Scenario& sc, flight::Controller& 
 
 // Every scenario once with the named controller, then <out>/summary.md and summary.json.
 int fly_scenarios(const std::vector<std::string>& names, const flight::ScenarioCommandLine& command_line,
-                  const std::string& controller_name, const flight::SimulationOptions& options) {
+                  const std::string& controller_name, const flight::SimulationOptions& options,
+                  const flight::RtiControllerOptions& rti) {
   std::vector<flight::ScenarioSummary> summaries;
   for (std::size_t n = 0; n < names.size(); ++n) {
     const flight::Scenario sc = flight::load_scenario(command_line.scenarios_dir / (names[n] + ".scn"));
     std::unique_ptr<flight::Controller> controller =
         controller_name == "nmpc"
-            ? flight::make_nmpc_controller()
+            ? flight::make_nmpc_controller(rti)
             : std::make_unique<flight::HoldTrimController>(flight::wings_level_trim(sc.airspeed).control);
     summaries.push_back(fly_one(sc, *controller, options, command_line.out_dir,
                                 fmt::format("{}/{}", n + 1, names.size())));
@@ -104,6 +111,7 @@ int main(int argc, char** argv) {
   std::string controller_name = "nmpc";
   int substeps = 10;
   double rel_tol = 1e-10;
+  std::string scheme;
   app.add_option("--scenario", scenario,
                  "uturn, flip, aileron-failure, obstacles, obstacles-late, all, or the name of any "
                  "<scenarios-dir>/<name>.scn");
@@ -114,6 +122,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000));
   app.add_option("--rel-tol", rel_tol, "plant integrator tolerance (relative and absolute)")
       ->check(CLI::Range(1e-14, 1e-8));
+  app.add_option("--rti-scheme", scheme,
+                 "nmpc: standard (the QP in the feedback) or advanced-step (the QP in the preparation, "
+                 "a tangential predictor in the feedback); default: the solver's")
+      ->check(CLI::IsMember(schemes));
   flight::CampaignCommandLine campaign_line;
   flight::add_campaign_options(app, campaign_line);
   if (const auto exit_code = flight::parse_or_exit_code(app, argc, argv)) return *exit_code;
@@ -129,10 +141,12 @@ int main(int argc, char** argv) {
   options.plant.rel_tol = options.plant.abs_tol = rel_tol;
   options.substeps = substeps;
   options.duration = command_line.duration;
+  flight::RtiControllerOptions rti;
+  if (!scheme.empty()) rti.scheme = schemes.at(scheme);
   try {
-    if (campaign_line.runs->empty()) return fly_scenarios(names, command_line, controller_name, options);
+    if (campaign_line.runs->empty()) return fly_scenarios(names, command_line, controller_name, options, rti);
     if (controller_name != "nmpc") throw flight::ScenarioError("flight_sim: error: campaigns fly the nmpc controller");
-    return fly_campaigns(names, command_line, campaign_line.campaign, options);
+    return fly_campaigns(names, command_line, campaign_line.campaign, options, rti);
   } catch (const flight::ScenarioError& e) {
     fmt::print(stderr, "{}\n", e.what());
     return 2;

@@ -17,6 +17,7 @@
 //   void prepare_event_guess(Solver&, const Horizon&)  adjusts the iterate before that solve
 //   void read_slacks(const Solver&, ControlResult&)    node 0's slacks into the result
 #include <chrono>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -40,6 +41,8 @@ struct RtiControllerOptions {
   int event_sqp_iterations = 10;   // > 0: the same when the policy sees a new problem
   // After a non-zero status: re-initialise the iterate as at the first step and iterate again.
   bool restart_after_failure = true;
+  // The solver's RTI scheme (rti_options.hpp); unset keeps the solver's own choice.
+  std::optional<ocpgen::RtiScheme> scheme;
 };
 
 namespace detail {
@@ -53,7 +56,9 @@ class RtiController final : public Controller {
   // `solver` must outlive the controller (a generated solver is large: its owner keeps it).
   RtiController(Solver& solver, std::string name, RtiControllerOptions options = {},
                 Policy policy = {})
-      : solver_(solver), name_(std::move(name)), options_(options), policy_(std::move(policy)) {}
+      : solver_(solver), name_(std::move(name)), options_(options), policy_(std::move(policy)) {
+    if (options_.scheme) solver_.options().scheme = *options_.scheme;
+  }
 
   std::string name() const override { return name_; }
 

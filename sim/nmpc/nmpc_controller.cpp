@@ -10,7 +10,8 @@ namespace {
 // Owns the solver (hundreds of KB: on the heap here, a static object in firmware).
 class NmpcController final : public Controller {
  public:
-  NmpcController() : solver_(std::make_unique<::aircraft::Solver>()), rti_(*solver_, "nmpc") {}
+  explicit NmpcController(const RtiControllerOptions& options)
+      : solver_(std::make_unique<::aircraft::Solver>()), rti_(*solver_, "nmpc", options) {}
   std::string name() const override { return rti_.name(); }
   ControlResult control(double t, const State& x, const Horizon& horizon) override {
     return rti_.control(t, x, horizon);
@@ -23,6 +24,8 @@ class NmpcController final : public Controller {
 
 }  // namespace
 
-std::unique_ptr<Controller> make_nmpc_controller() { return std::make_unique<NmpcController>(); }
+std::unique_ptr<Controller> make_nmpc_controller(const RtiControllerOptions& options) {
+  return std::make_unique<NmpcController>(options);
+}
 
 }  // namespace flight

@@ -5,9 +5,10 @@
 #include <memory>
 
 #include "controller.hpp"
+#include "rti_controller.hpp"
 
 namespace flight {
 
-std::unique_ptr<Controller> make_nmpc_controller();
+std::unique_ptr<Controller> make_nmpc_controller(const RtiControllerOptions& options = {});
 
 }  // namespace flight

@@ -8,7 +8,7 @@ target_link_libraries(rti_semidefinite_projection_test PRIVATE ocpgen_allocation
 # Every header of the NLP layer and of the two solvers compiles on its own.
 set(standalone_sources)
 foreach(header nlp/clock nlp/evaluation nlp/hessian nlp/iterate nlp/kkt_residual nlp/linearisation
-               nlp/model_curvature nlp/ocp_nlp nlp/regularisation nlp/state rti/rti_options rti/rti_solver
+               nlp/model_curvature nlp/ocp_nlp nlp/regularisation nlp/state rti/rti_options rti/advanced_step rti/rti_solver
                rti/rti_with_sqp sqp/merit sqp/second_order_correction sqp/sqp_options sqp/sqp_solver
                integrators/settled integrators/second_derivatives)
   string(REPLACE "/" "_" stem ${header})

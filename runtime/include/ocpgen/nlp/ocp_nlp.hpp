@@ -114,6 +114,7 @@ OcpNlp<M>::OcpNlp() noexcept {
 template <OcpModel M>
 Status OcpNlp<M>::linearise(HessianMode mode, double regularisation, QpCounters& counters) noexcept {
   state.iterate_moved();
+  ++state.revision;
   const auto& it = iterate;
   for (int k = 0; k <= N; ++k) {
     const bool finite = all_finite(it.p[k].data(), np) && all_finite(it.x[k].data(), nx) &&
@@ -142,6 +143,7 @@ template <OcpModel M>
 Status OcpNlp<M>::solve_qp(const State& x0, int max_iterations, bool accept_capped, QpCounters& counters) noexcept {
   for (int i = 0; i < nx; ++i) qp.x0(i) = x0[i] - iterate.x[0][i];
   ipm.options().max_iterations = max_iterations;
+  ++state.revision;
   const Status s = ipm.solve(qp, qp_solution);
   ++counters.qp_solves;
   counters.qp_status = s;

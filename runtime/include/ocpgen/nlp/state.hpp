@@ -21,6 +21,9 @@ struct NlpState {
   // Linearisations in a row that failed at finite data, counted by the RTI's feedback (its
   // reseat rule, rti_options.hpp) and cleared by any successful linearisation.
   int failed_linearisations = 0;
+  // Bumped by every linearisation and every QP solve: a solver that stored it after its QP
+  // knows whether the QP, its solution and the QP solver's factorisation are still its own.
+  std::uint32_t revision = 0;
 
   bool prepared() const noexcept { return qp != QpState::stale; }
   bool curvature_in_qp() const noexcept { return qp == QpState::curvature || qp == QpState::curvature_projected; }

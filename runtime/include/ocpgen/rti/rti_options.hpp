@@ -7,7 +7,16 @@
 
 namespace ocpgen {
 
+// standard: feedback(x0) solves the QP with the measured x0 (Diehl, Bock, Schloeder 2005).
+// advanced_step: the QP moves into preparation(), solved at the state shift() predicted, and
+// feedback(x0) is its tangential predictor (rti/advanced_step.hpp; docs/rti.md).
+enum class RtiScheme { standard, advanced_step };
+
 struct RtiOptions {
+  RtiScheme scheme = RtiScheme::standard;
+  // advanced_step: feedback(x0) solves the QP at x0 as the standard scheme does when
+  // max_i |x0_i - x_pred_i| / max(1, |x_pred_i|) exceeds this (the linear prediction's range).
+  double max_prediction_deviation = 0.1;
   int qp_max_iterations = 50;  // the QP iteration cap (bounded-time mode)
   // A QP stopped by its cap with a finite iterate is still used (the status says max_iterations);
   // false treats it as a failure (the safe control is returned and the iterate is kept).
@@ -34,6 +43,12 @@ struct RtiStats : nlp::QpCounters {
   Status status = Status::success;  // of the last preparation/feedback call
   long preparations = 0, feedbacks = 0, shifts = 0, failures = 0;
   long iterate_resets = 0;  // RtiOptions::reseat_after_failures
+  // advanced_step: feedbacks answered by the tangential predictor, and feedbacks that solved the
+  // QP at the measured state instead (no usable QP at the prediction, or x0 too far from it);
+  // the last feedback's deviation, in the measure of RtiOptions::max_prediction_deviation
+  // (infinity when there was no QP at a prediction).
+  long predictor_feedbacks = 0, predictor_fallbacks = 0;
+  double prediction_deviation = 0.0;
   // seconds of the last call of each phase, when options.clock is set
   double preparation_time = 0.0, feedback_time = 0.0;
 };

@@ -6,13 +6,16 @@
 // state as the QP's fixed x_0, solves the QP, takes the full step and returns u0; shift() moves
 // the iterate one interval forward. On any failure the iterate is kept and the returned control
 // is its first one (after shift(): the previous plan's next control). The full SQP on the same
-// iterate is sqp/sqp_solver.hpp (SqpSolver::solve(rti.nlp(), x0)).
+// iterate is sqp/sqp_solver.hpp (SqpSolver::solve(rti.nlp(), x0)). RtiScheme::advanced_step moves
+// the QP into preparation(), solved at the state shift() predicted, and makes feedback(x0) its
+// tangential predictor (rti/advanced_step.hpp), with the standard feedback as its safeguard.
 #include <array>
 
 #include "ocpgen/linalg/all_finite.hpp"
 #include "ocpgen/model.hpp"
 #include "ocpgen/nlp/ocp_nlp.hpp"
 #include "ocpgen/nlp/regularisation.hpp"
+#include "ocpgen/rti/advanced_step.hpp"
 #include "ocpgen/rti/rti_options.hpp"
 #include "ocpgen/status.hpp"
 
@@ -60,8 +63,10 @@ class RtiSolver {
   Nlp& nlp() noexcept { return nlp_; }
   const Nlp& nlp() const noexcept { return nlp_; }
 
+  // advanced_step: the QP too, with x_0 = state(0) (the prediction after shift()).
   Status preparation() noexcept;
   Status feedback(const State& x0, Control& u0) noexcept;
+  // advanced_step: state(0) becomes the prediction from the last feedback's x0 and u0.
   void shift() noexcept;
 
   // Max-norm KKT residual of the multiple-shooting NLP at the last linearisation's point with
@@ -79,6 +84,7 @@ class RtiSolver {
   Nlp nlp_;
   RtiOptions options_;
   RtiStats stats_;
+  AdvancedStep<M> advanced_;
 };
 
 template <OcpModel M>
@@ -98,6 +104,11 @@ Status RtiSolver<M>::preparation() noexcept {
   const double start = now();
   ++stats_.preparations;
   const Status s = nlp_.linearise(options_.hessian, options_.hessian_regularisation, stats_);
+  if (s == Status::success && options_.scheme == RtiScheme::advanced_step) {
+    const State x_pred = nlp_.iterate.x[0];
+    const Status qp = solve_feedback_qp(x_pred);
+    advanced_.solved_at_prediction(nlp_, qp, Nlp::usable(qp, options_.accept_capped_qp));
+  }
   stats_.preparation_time = elapsed_since(start);
   return finish(s);
 }
@@ -108,18 +119,31 @@ Status RtiSolver<M>::feedback(const State& x0, Control& u0) noexcept {
   ++stats_.feedbacks;
   auto& it = nlp_.iterate;
   u0 = it.u[0];  // the safe control, unless a usable QP step arrives
-  Status s = all_finite(x0.data(), nx) ? Status::success : Status::nonfinite_input;
-  if (s == Status::success && !nlp_.state.prepared()) s = prepare_for_feedback(x0);
-  if (s == Status::success && !nlp_.model_defined_at(x0)) s = Status::numerical_failure;
-  if (s == Status::success) s = solve_feedback_qp(x0);
+  const bool finite = all_finite(x0.data(), nx);
+  const bool advanced = finite && options_.scheme == RtiScheme::advanced_step;
+  Status s = finite ? Status::success : Status::nonfinite_input;
+  const bool predicted = advanced && advanced_.answers(nlp_, x0, options_.max_prediction_deviation, stats_);
+  // advanced_step without a QP at a prediction: feedback's own preparation then linearises at x0
+  // and solves the QP there.
+  const bool prepare = finite && !predicted && !nlp_.state.prepared();
+  if (advanced && prepare) it.x[0] = x0;
+  if (predicted) {
+    s = nlp_.model_defined_at(x0) ? advanced_.qp_status() : Status::numerical_failure;
+  } else if (s == Status::success) {
+    if (prepare) s = prepare_for_feedback(x0);
+    if (s == Status::success && !nlp_.model_defined_at(x0)) s = Status::numerical_failure;
+    if (s == Status::success) s = advanced && prepare ? advanced_.qp_status() : solve_feedback_qp(x0);
+  }
   if (Nlp::usable(s, options_.accept_capped_qp)) {
     it.point_along_step(nlp_.qp_solution, 1.0, it.x, it.u);
     if (s != Status::success) it.clamp_controls_to_bounds();
+    if (predicted) advanced_.correct_first_control(it, x0);
     it.x[0] = x0;
     it.multipliers = nlp_.qp_solution;
     nlp_.state.iterate_moved();  // the QP belongs to the previous iterate now
     u0 = it.u[0];
   }
+  if (advanced) advanced_.applied(x0, u0);
   stats_.feedback_time = elapsed_since(start);
   return finish(s);
 }
@@ -138,7 +162,9 @@ Status RtiSolver<M>::solve_feedback_qp(const State& x0) noexcept {
 template <OcpModel M>
 void RtiSolver<M>::shift() noexcept {
   ++stats_.shifts;
+  const bool predicted = options_.scheme == RtiScheme::advanced_step && advanced_.predict(nlp_);
   nlp_.shift();
+  if (predicted) nlp_.iterate.x[0] = advanced_.prediction();
 }
 
 // feedback()'s preparation, with the iterate rebuilt after RtiOptions::reseat_after_failures
