@@ -21,6 +21,7 @@
 #include "nmpc_controller.hpp"
 #include "scenario_command_line.hpp"
 #include "scenario_file.hpp"
+#include "stage_cost.hpp"
 #include "summary_report.hpp"
 #include "time_series_csv.hpp"
 
@@ -49,6 +50,25 @@ int fly_campaigns(const std::vector<std::string>& names, const flight::ScenarioC
   return 0;
 }
 
+// The controller's answers passed through, and the closed-loop cost of the applied controls
+// summed (rti_vs_nmpc's stage-cost meter: the OCP's stage cost at the measured state against
+// node 0's data), so two runs of a scenario compare by one number.
+class CostMeter final : public flight::Controller {
+ public:
+  explicit CostMeter(flight::Controller& inner) : inner_(inner) {}
+  std::string name() const override { return inner_.name(); }
+  flight::ControlResult control(double t, const flight::State& x, const flight::Horizon& horizon) override {
+    const flight::ControlResult r = inner_.control(t, x, horizon);
+    total += meter_(x, r.u, horizon[0]).total();
+    return r;
+  }
+  double total = 0.0;
+
+ private:
+  flight::Controller& inner_;
+  rti_vs_nmpc::StageCostMeter meter_;
+};
+
 // One run of the scenario, its files written under <out>/<scenario>/, and its summary.
 flight::ScenarioSummary fly_one(const flight::Scenario& sc, flight::Controller& controller,
                                 flight::SimulationOptions options, const std::filesystem::path& out,
@@ -64,7 +84,8 @@ flight::ScenarioSummary fly_one(const flight::Scenario& sc, flight::Controller& 
       std::fprintf(stderr, "[%s %s] t = %5.1f / %.1f s\n", position.c_str(), sc.name.c_str(), t, total);
     }
   };
-  const flight::RunRecord run = flight::simulate(sc, controller, options);
+  CostMeter metered(controller);
+  const flight::RunRecord run = flight::simulate(sc, metered, options);
   if (terminal) std::fprintf(stderr, "\n");
   const std::filesystem::path run_dir = out / sc.name;
   std::filesystem::create_directories(run_dir);
@@ -73,10 +94,10 @@ flight::ScenarioSummary fly_one(const flight::Scenario& sc, flight::Controller& 
   flight::WindField wind = options.plant.wind;
   wind.steady = sc.wind;
   const flight::ScenarioSummary s = flight::summarize(sc, run, flight::escape_figures(sc, run, wind));
-  fmt::print("{}: {}{} ({} of {} checks passed); {}\n", sc.name, s.passed ? "pass" : "FAIL",
-             s.diverged ? ", diverged" : "",
+  fmt::print("{}: {}{} ({} of {} checks passed), closed-loop cost {:.9g}; {}\n", sc.name,
+             s.passed ? "pass" : "FAIL", s.diverged ? ", diverged" : "",
              std::count_if(s.checks.begin(), s.checks.end(), [](const flight::CheckResult& c) { return c.passed; }),
-             s.checks.size(), (run_dir / "time_series.csv").string());
+             s.checks.size(), metered.total, (run_dir / "time_series.csv").string());
   return s;
 }
 

@@ -1,10 +1,11 @@
 foreach(test lq sqp curvature exact_hessian failure closed_loop allocation
-             semidefinite_projection nlp_layer)
+             semidefinite_projection nlp_layer advanced_step)
   ocpgen_add_test(rti_${test}_test SOURCES ${test}_test.cpp LIBS ocpgen::runtime)
   target_include_directories(rti_${test}_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/integrators/models)
 endforeach()
 target_link_libraries(rti_allocation_test PRIVATE ocpgen_allocation_counter)
 target_link_libraries(rti_semidefinite_projection_test PRIVATE ocpgen_allocation_counter)
+target_link_libraries(rti_advanced_step_test PRIVATE ocpgen_allocation_counter)
 # Every header of the NLP layer and of the two solvers compiles on its own.
 set(standalone_sources)
 foreach(header nlp/clock nlp/evaluation nlp/hessian nlp/iterate nlp/kkt_residual nlp/linearisation

@@ -54,6 +54,7 @@ class AdvancedStep {
     revision_ = nlp.state.revision;
     x_pred_ = nlp.iterate.x[0];
     K0_ = nlp.ipm.first_stage_gain();
+    set_scale(nlp.iterate.p[0].data());
   }
   Status qp_status() const noexcept { return qp_status_; }
 
@@ -68,11 +69,13 @@ class AdvancedStep {
     return near;
   }
 
-  // max_i |x0_i - x_pred_i| / max(1, |x_pred_i|): relative for large entries (positions,
-  // speeds), absolute for small ones (unit vectors, rates, angles).
+  // max_i |x0_i - x_pred_i| / s_i: s_i the width of the state's bounds where it has finite ones
+  // (the share of its range it moved: an actuator state that lags its command by 0.25 deg of
+  // +-30 deg is well within the linear range), else max(1, |x_pred_i|) (relative for large
+  // entries such as positions and speeds, absolute for unit vectors, rates and angles).
   double deviation(const State& x0) const noexcept {
     double d = 0.0;
-    for (int i = 0; i < nx; ++i) d = std::max(d, std::abs(x0[i] - x_pred_[i]) / std::max(1.0, std::abs(x_pred_[i])));
+    for (int i = 0; i < nx; ++i) d = std::max(d, std::abs(x0[i] - x_pred_[i]) * inverse_scale_[i]);
     return d;
   }
 
@@ -87,7 +90,17 @@ class AdvancedStep {
   }
 
  private:
-  State x_applied_{}, x_pred_{};
+  void set_scale(const double* p0) noexcept {
+    for (int i = 0; i < nx; ++i) inverse_scale_[i] = 1.0 / std::max(1.0, std::abs(x_pred_[i]));
+    std::array<double, M::nbx> lb{}, ub{};
+    M::state_bounds(p0, lb.data(), ub.data());
+    for (int i = 0; i < M::nbx; ++i) {
+      const double width = ub[i] - lb[i];
+      if (std::isfinite(width) && width > 0.0) inverse_scale_[M::idxbx[i]] = 1.0 / width;
+    }
+  }
+
+  State x_applied_{}, x_pred_{}, inverse_scale_{};
   Control u_applied_{};
   qp::Mat<nu, nx> K0_ = qp::Mat<nu, nx>::Zero();
   Status qp_status_ = Status::success;

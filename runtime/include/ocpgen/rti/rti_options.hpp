@@ -13,9 +13,10 @@ namespace ocpgen {
 enum class RtiScheme { standard, advanced_step };
 
 struct RtiOptions {
-  RtiScheme scheme = RtiScheme::standard;
+  RtiScheme scheme = RtiScheme::advanced_step;
   // advanced_step: feedback(x0) solves the QP at x0 as the standard scheme does when
-  // max_i |x0_i - x_pred_i| / max(1, |x_pred_i|) exceeds this (the linear prediction's range).
+  // max_i |x0_i - x_pred_i| / s_i exceeds this (the linear prediction's range), s_i the width of
+  // the state's bounds if it has finite ones, else max(1, |x_pred_i|) (rti/advanced_step.hpp).
   double max_prediction_deviation = 0.1;
   int qp_max_iterations = 50;  // the QP iteration cap (bounded-time mode)
   // A QP stopped by its cap with a finite iterate is still used (the status says max_iterations);
