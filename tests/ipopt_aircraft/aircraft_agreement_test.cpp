@@ -16,6 +16,7 @@
 #include "hessian_agreement.hpp"
 #include "ocpgen_reference/converged_integration.hpp"
 #include "aircraft_rti_policy.hpp"
+#include "node_parameters.hpp"
 #include "runtime_data.hpp"
 #include "scenario_file.hpp"
 #include "trim.hpp"
@@ -45,26 +46,7 @@ struct RuntimeData {
 
 RuntimeData runtime_data_at(const flight::Scenario& scenario, double now) {
   RuntimeData out{flight::RuntimeData(scenario).horizon(now), ref::Parameters<Model>(Model::N + 1)};
-  auto solver = std::make_unique<::aircraft::Solver>();
-  for (int k = 0; k <= Model::N; ++k) {
-    const flight::NodeData& d = out.horizon[k];
-    solver->set_x_ref(k, d.x_ref);
-    solver->set_u_ref(k, d.u_ref);
-    solver->set_Q(k, d.Q);
-    solver->set_R(k, d.R);
-    solver->set_Q_N(k, d.Q_N);
-    if (d.Qbeta) solver->set_Qbeta(k, *d.Qbeta);
-    if (d.W_env_l1) solver->set_W_env_l1(k, *d.W_env_l1);
-    if (d.W_env_l2) solver->set_W_env_l2(k, *d.W_env_l2);
-    if (d.W_obs_l1) solver->set_W_obs_l1(k, *d.W_obs_l1);
-    if (d.W_obs_l2) solver->set_W_obs_l2(k, *d.W_obs_l2);
-    solver->set_du_max(k, d.du_max);
-    solver->set_obstacle_center(k, d.obstacle_center);
-    solver->set_obstacle_radius(k, d.obstacle_radius);
-    solver->set_obstacle_active(k, d.obstacle_active);
-    solver->set_wind(k, d.wind);
-  }
-  for (int k = 0; k <= Model::N; ++k) out.p[k] = solver->parameters(k);
+  for (int k = 0; k <= Model::N; ++k) flight::model_node_data(out.horizon[k]).to_parameters(out.p[k]);
   return out;
 }
 
