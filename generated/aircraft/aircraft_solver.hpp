@@ -6,8 +6,9 @@
 // with a full SQP on the same iterate) with the model's parameters, states and controls by name.
 // Nodes are k = 0..N (N = 20).
 // The solver is compiled once, in aircraft_solver.cpp, _solver_feedback.cpp,
-// _solver_preparation.cpp and _solver_sqp.cpp (declared extern here): a file that includes this
-// header compiles only the calls it makes.
+// _solver_preparation.cpp, _solver_sqp.cpp and its QP solver in _solver_qp.cpp,
+// _solver_qp_setup.cpp and _solver_qp_newton.cpp (declared extern here): a file that includes
+// this header compiles only the calls it makes.
 #include <array>
 
 #include <ocpgen/parameter_block.hpp>
@@ -15,6 +16,7 @@
 
 #include "aircraft_model.hpp"
 
+extern template class ocpgen::qp::RiccatiIpm<ocpgen::nlp::qp_dims<aircraft::Model>>;
 extern template struct ocpgen::nlp::OcpNlp<aircraft::Model>;
 extern template class ocpgen::RtiSolver<aircraft::Model>;
 extern template class ocpgen::SqpSolver<aircraft::Model>;

@@ -14,7 +14,9 @@
 // reports it.
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <utility>
 
 namespace ocpgen::linalg {
@@ -40,7 +42,7 @@ class FixedLu {
       for (int i = k + 1; i < n; ++i) {
         const double v = at(i, k);
         if (v == 0.0) continue;
-        l_row_[l_count++] = i;
+        l_row_[l_count++] = static_cast<Index>(i);
         if (std::abs(v) > biggest) {
           biggest = std::abs(v);
           p = i;
@@ -67,7 +69,7 @@ class FixedLu {
           const int i = l_row_[e];
           at(i, k) = multiply_[k] ? at(i, k) * inverse_[k] : at(i, k) / pivot;
           if (at(i, k) != 0.0) {
-            l_row_[l_count++] = i;
+            l_row_[l_count++] = static_cast<Index>(i);
             first = first == n ? i : first;
             end = i + 1;
           }
@@ -80,7 +82,7 @@ class FixedLu {
       for (int j = k + 1; j < n; ++j) {
         const double ukj = at(k, j);
         if (ukj == 0.0) continue;
-        u_column_[u_count++] = j;
+        u_column_[u_count++] = static_cast<Index>(j);
         axpy_range(-ukj, lk, &lu_[j * n], first, end);
       }
     }
@@ -135,8 +137,12 @@ class FixedLu {
   std::array<bool, n> multiply_{};   // whether to scale by inverse_[k] (else divide by u_kk)
   // Nonzeros of column k of L: rows l_row_[l_start_[k] .. l_start_[k + 1]); of row k of U right
   // of the diagonal: columns u_column_[u_start_[k] .. u_start_[k + 1]).
+  // Row and column numbers are below n: the lists (n (n - 1) / 2 entries each, the largest part of
+  // this object after the matrix) hold them in the narrowest type that fits.
+  using Index = std::conditional_t<(n <= 256), std::uint8_t,
+                                   std::conditional_t<(n <= 65536), std::uint16_t, int>>;
   std::array<int, n + 1> l_start_{}, u_start_{};
-  std::array<int, n * (n - 1) / 2> l_row_{}, u_column_{};
+  std::array<Index, n * (n - 1) / 2> l_row_{}, u_column_{};
 };
 
 }  // namespace ocpgen::linalg

@@ -19,37 +19,54 @@
 
 namespace ocpgen::qp {
 
+// The soft-row weights of one stage (the QP's Zl, Zu, zl, zu), read in place.
+template <int ns>
+struct SlackWeights {
+  using VecS = Eigen::Matrix<double, ns, 1>;
+  const VecS& Zl;
+  const VecS& Zu;
+  const VecS& zl;
+  const VecS& zu;
+};
+
+// Only what one phase of an iteration hands to the next is kept: the iterate, its residuals,
+// what the backward sweep needs (w, gamma), what the forward sweep's recover needs that is not
+// cheap to form again (complementarity residuals, reciprocals) and the step. The terms lam / t
+// and (rc + lam rg) / t of the soft rows are formed again where recover reads them, by the same
+// operations: without FMA the results are those of keeping them (with FMA the compiler may fuse
+// a product it no longer stores, a rounding-level difference).
 template <int nc, int ns>
 struct StageInequalities {
   using VecC = Eigen::Matrix<double, nc, 1>;
   using VecS = Eigen::Matrix<double, ns, 1>;
+  using Weights = SlackWeights<ns>;
 
   // data: finite stand-ins for the bounds (0 where absent), masks (1 = side present)
   VecC lb, ub, ml, mu;
   Eigen::Matrix<int, ns, 1> row;  // stacked row of soft slack j
-  VecS Zl, Zu, zl, zu, msl, msu;
+  VecS msl, msu;
   // iterate
   VecC tl, tu, laml, lamu;
   VecS sl, su, lamsl, lamsu;
   // linearisation at the iterate
   VecC rgl, rgu;  // primal residuals g(z) - t
   VecS rsl, rsu;  // stationarity of the soft slacks
-  VecC rcl, rcu, Wl, Wu, rhol, rhou;  // complementarity residual, lam/t, (rc + lam rg)/t
-  VecS rcsl, rcsu, Wsl, Wsu, rhosl, rhosu;
+  VecC rcl, rcu;  // complementarity residuals lam .* t - sigma mu (+ dlam .* dt in a corrector)
+  VecS rcsl, rcsu;
   // reciprocals of the slacks and of the soft-slack pivots, formed once by linearise: recover
   // multiplies instead of dividing (recover: 45 -> 39 ns per aircraft stage)
   VecC itl, itu;
   VecS isl, isu, idl, idu;
   VecC w, gamma;
-  // step and Mehrotra's second-order term dlam_aff .* dt_aff
-  VecC dtl, dtu, dlaml, dlamu, corrl, corru;
-  VecS dsl, dsu, dlamsl, dlamsu, corrsl, corrsu;
+  // step; its products dt .* dlam are Mehrotra's second-order term of the corrector's linearise
+  VecC dtl, dtu, dlaml, dlamu;
+  VecS dsl, dsu, dlamsl, dlamsu;
 
   // Sets bounds and masks; `present` masks whole rows (stage 0's x-boxes). Returns false if a hard
   // row has lb > ub.
-  template <class Lb, class Ub, class Present, class Idx, class W>
+  template <class Lb, class Ub, class Present, class Idx>
   bool load(const Lb& lower, const Ub& upper, const Present& present, int soft_offset,
-            const Idx& idxs, const W& Zl_, const W& Zu_, const W& zl_, const W& zu_) noexcept {
+            const Idx& idxs) noexcept {
     bool consistent = true;
     for (int i = 0; i < nc; ++i) {
       const bool has_l = present(i) != 0.0 && std::isfinite(lower(i));
@@ -63,10 +80,6 @@ struct StageInequalities {
       row(j) = soft_offset + idxs(j);
       msl(j) = ml(row(j));
       msu(j) = mu(row(j));
-      Zl(j) = Zl_(j);
-      Zu(j) = Zu_(j);
-      zl(j) = zl_(j);
-      zu(j) = zu_(j);
     }
     for (int i = 0; i < nc; ++i) {
       bool soft = false;
@@ -79,11 +92,11 @@ struct StageInequalities {
   // Zeroes every iterate and workspace quantity, so that no value of an earlier (possibly failed)
   // solve can reach this one.
   void clear_workspace() noexcept {
-    for (VecC* v : {&tl, &tu, &laml, &lamu, &rgl, &rgu, &rcl, &rcu, &Wl, &Wu, &rhol, &rhou, &itl,
-                    &itu, &w, &gamma, &dtl, &dtu, &dlaml, &dlamu, &corrl, &corru})
+    for (VecC* v : {&tl, &tu, &laml, &lamu, &rgl, &rgu, &rcl, &rcu, &itl, &itu, &w, &gamma, &dtl,
+                    &dtu, &dlaml, &dlamu})
       v->setZero();
-    for (VecS* v : {&sl, &su, &lamsl, &lamsu, &rsl, &rsu, &rcsl, &rcsu, &Wsl, &Wsu, &rhosl, &rhosu,
-                    &isl, &isu, &idl, &idu, &dsl, &dsu, &dlamsl, &dlamsu, &corrsl, &corrsu})
+    for (VecS* v : {&sl, &su, &lamsl, &lamsu, &rsl, &rsu, &rcsl, &rcsu, &isl, &isu, &idl, &idu,
+                    &dsl, &dsu, &dlamsl, &dlamsu})
       v->setZero();
   }
 
@@ -124,13 +137,13 @@ struct StageInequalities {
   }
 
   // Residuals at the iterate given c = J z. Returns nothing; read rgl, rgu, rsl, rsu.
-  void residuals(const VecC& c) noexcept {
+  void residuals(const VecC& c, const Weights& wt) noexcept {
     const VecC sls = scatter(msl.cwiseProduct(sl)), sus = scatter(msu.cwiseProduct(su));
     rgl = ml.cwiseProduct(c - lb + sls - tl);
     rgu = mu.cwiseProduct(ub - c + sus - tu);
     for (int j = 0; j < ns; ++j) {
-      rsl(j) = msl(j) * (Zl(j) * sl(j) + zl(j) - laml(row(j)) - lamsl(j));
-      rsu(j) = msu(j) * (Zu(j) * su(j) + zu(j) - lamu(row(j)) - lamsu(j));
+      rsl(j) = msl(j) * (wt.Zl(j) * sl(j) + wt.zl(j) - laml(row(j)) - lamsl(j));
+      rsu(j) = msu(j) * (wt.Zu(j) * su(j) + wt.zu(j) - lamu(row(j)) - lamsu(j));
     }
   }
 
@@ -177,37 +190,37 @@ struct StageInequalities {
   }
 
   // Builds w and gamma for target complementarity sigma_mu; with `corrector`, adds Mehrotra's
-  // second-order term (Mehrotra 1992; Nocedal & Wright eq. 14.35).
-  // The predictor never reads the second-order term (0 * a stale inf would be NaN).
-  void linearise(double sigma_mu, bool corrector) noexcept {
+  // second-order term dt .* dlam of the predictor's step, still held (Mehrotra 1992; Nocedal &
+  // Wright eq. 14.35). The predictor never reads it (0 * a stale inf would be NaN).
+  void linearise(double sigma_mu, bool corrector, const Weights& wt) noexcept {
     rcl = ml.cwiseProduct(laml.cwiseProduct(tl) - VecC::Constant(sigma_mu));
     rcu = mu.cwiseProduct(lamu.cwiseProduct(tu) - VecC::Constant(sigma_mu));
     rcsl = msl.cwiseProduct(lamsl.cwiseProduct(sl) - VecS::Constant(sigma_mu));
     rcsu = msu.cwiseProduct(lamsu.cwiseProduct(su) - VecS::Constant(sigma_mu));
     if (corrector) {
-      rcl += ml.cwiseProduct(corrl);
-      rcu += mu.cwiseProduct(corru);
-      rcsl += msl.cwiseProduct(corrsl);
-      rcsu += msu.cwiseProduct(corrsu);
+      rcl += ml.cwiseProduct(dtl.cwiseProduct(dlaml));
+      rcu += mu.cwiseProduct(dtu.cwiseProduct(dlamu));
+      rcsl += msl.cwiseProduct(dsl.cwiseProduct(dlamsl));
+      rcsu += msu.cwiseProduct(dsu.cwiseProduct(dlamsu));
     }
     itl = tl.cwiseInverse();
     itu = tu.cwiseInverse();
     isl = sl.cwiseInverse();
     isu = su.cwiseInverse();
-    Wl = ml.cwiseProduct(laml.cwiseProduct(itl));
-    Wu = mu.cwiseProduct(lamu.cwiseProduct(itu));
-    Wsl = msl.cwiseProduct(lamsl.cwiseProduct(isl));
-    Wsu = msu.cwiseProduct(lamsu.cwiseProduct(isu));
-    rhol = (rcl + laml.cwiseProduct(rgl)).cwiseProduct(itl);
-    rhou = (rcu + lamu.cwiseProduct(rgu)).cwiseProduct(itu);
-    rhosl = rcsl.cwiseProduct(isl);
-    rhosu = rcsu.cwiseProduct(isu);
+    const VecC Wl = ml.cwiseProduct(laml.cwiseProduct(itl));
+    const VecC Wu = mu.cwiseProduct(lamu.cwiseProduct(itu));
+    const VecS Wsl = msl.cwiseProduct(lamsl.cwiseProduct(isl));
+    const VecS Wsu = msu.cwiseProduct(lamsu.cwiseProduct(isu));
+    const VecC rhol = (rcl + laml.cwiseProduct(rgl)).cwiseProduct(itl);
+    const VecC rhou = (rcu + lamu.cwiseProduct(rgu)).cwiseProduct(itu);
+    const VecS rhosl = rcsl.cwiseProduct(isl);
+    const VecS rhosu = rcsu.cwiseProduct(isu);
     VecC wl = Wl, wu = Wu, hl = rhol, hu = rhou;
     for (int j = 0; j < ns; ++j) {
       const int i = row(j);
       // soft slack elimination: d sl = -(rsl + rhol + rhosl + Wl dc) / (Zl + Wl + Wsl)
-      idl(j) = 1.0 / (Zl(j) + Wl(i) + Wsl(j) + (1.0 - msl(j)));
-      idu(j) = 1.0 / (Zu(j) + Wu(i) + Wsu(j) + (1.0 - msu(j)));
+      idl(j) = 1.0 / (wt.Zl(j) + Wl(i) + Wsl(j) + (1.0 - msl(j)));
+      idu(j) = 1.0 / (wt.Zu(j) + Wu(i) + Wsu(j) + (1.0 - msu(j)));
       hl(i) -= msl(j) * Wl(i) * (rsl(j) + rhol(i) + rhosl(j)) * idl(j);
       hu(i) -= msu(j) * Wu(i) * (rsu(j) + rhou(i) + rhosu(j)) * idu(j);
       wl(i) -= msl(j) * Wl(i) * Wl(i) * idl(j);
@@ -221,8 +234,11 @@ struct StageInequalities {
   void recover(const VecC& dc) noexcept {
     for (int j = 0; j < ns; ++j) {
       const int i = row(j);
-      dsl(j) = -msl(j) * (rsl(j) + rhol(i) + rhosl(j) + Wl(i) * dc(i)) * idl(j);
-      dsu(j) = -msu(j) * (rsu(j) + rhou(i) + rhosu(j) - Wu(i) * dc(i)) * idu(j);
+      const double Wl = ml(i) * (laml(i) * itl(i)), Wu = mu(i) * (lamu(i) * itu(i));
+      const double rhol = (rcl(i) + laml(i) * rgl(i)) * itl(i);
+      const double rhou = (rcu(i) + lamu(i) * rgu(i)) * itu(i);
+      dsl(j) = -msl(j) * (rsl(j) + rhol + rcsl(j) * isl(j) + Wl * dc(i)) * idl(j);
+      dsu(j) = -msu(j) * (rsu(j) + rhou + rcsu(j) * isu(j) - Wu * dc(i)) * idu(j);
     }
     dtl = ml.cwiseProduct(dc + scatter(dsl) + rgl);
     dtu = mu.cwiseProduct(-dc + scatter(dsu) + rgu);
@@ -251,13 +267,6 @@ struct StageInequalities {
            msu.dot((su + a * dsu).cwiseProduct(lamsu + a * dlamsu));
   }
 
-  void store_second_order_term() noexcept {
-    corrl = dtl.cwiseProduct(dlaml);
-    corru = dtu.cwiseProduct(dlamu);
-    corrsl = dsl.cwiseProduct(dlamsl);
-    corrsu = dsu.cwiseProduct(dlamsu);
-  }
-
   // Sum of every step component: NaN or +-inf as soon as one component is (see step_finite).
   double step_sum() const noexcept {
     return (dtl + dtu + dlaml + dlamu).sum() + (dsl + dsu + dlamsl + dlamsu).sum();
@@ -278,10 +287,10 @@ struct StageInequalities {
   VecS reported_sl() const noexcept { return msl.cwiseProduct(sl); }
   VecS reported_su() const noexcept { return msu.cwiseProduct(su); }
 
-  double slack_cost() const noexcept {
+  double slack_cost(const Weights& wt) const noexcept {
     const VecS s_l = reported_sl(), s_u = reported_su();
-    return 0.5 * s_l.dot(Zl.cwiseProduct(s_l)) + zl.dot(s_l) + 0.5 * s_u.dot(Zu.cwiseProduct(s_u)) +
-           zu.dot(s_u);
+    return 0.5 * s_l.dot(wt.Zl.cwiseProduct(s_l)) + wt.zl.dot(s_l) +
+           0.5 * s_u.dot(wt.Zu.cwiseProduct(s_u)) + wt.zu.dot(s_u);
   }
 
  private:

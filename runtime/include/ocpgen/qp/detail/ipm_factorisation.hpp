@@ -1,7 +1,7 @@
 #pragma once
 // RiccatiIpm: the backward Riccati factorisation of the condensed Newton matrix.
 
-#include "ocpgen/qp/riccati_ipm.hpp"
+#include "ocpgen/qp/riccati_ipm_class.hpp"
 
 namespace ocpgen::qp {
 

@@ -1,42 +1,45 @@
 #pragma once
 // RiccatiIpm: the right-hand side sweep and the forward pass of one Newton step.
 
-#include "ocpgen/qp/riccati_ipm.hpp"
+#include "ocpgen/qp/riccati_ipm_class.hpp"
 
 namespace ocpgen::qp {
 
-// Cost gradient (f0, from evaluate_residuals) plus J' gamma (gamma from the latest linearise),
-// without the dynamics multipliers.
+// Stage k's cost gradient (f0, from evaluate_residuals) plus J' gamma (gamma from the latest
+// linearise), without the dynamics multipliers; formed where the backward sweep reads it.
 template <Dims dm>
-void RiccatiIpm<dm>::build_gradients(const OcpQp<dm>& qp) noexcept {
-  for (int k = 0; k < N; ++k) {
-    const VecC& g = ineq_[k].gamma;
-    g_[k] = f0_[k];
-    if constexpr (dm.ng > 0) {
-      VecU ju;
-      VecX jx;
-      linalg::gemv_transposed<dm.ng, nu, dm.ng, false>(qp.D[k].data(), g.data() + dm.nbx + dm.nbu,
-                                                       ju.data());
-      linalg::gemv_transposed<dm.ng, nx, dm.ng, false>(qp.C[k].data(), g.data() + dm.nbx + dm.nbu,
-                                                       jx.data());
-      g_[k].template head<nu>() += ju;
-      g_[k].template tail<nx>() += jx;
-    }
-    for (int i = 0; i < dm.nbu; ++i) g_[k](qp.idxbu[k](i)) += g(dm.nbx + i);
-    if (k == 0) continue;
-    for (int i = 0; i < dm.nbx; ++i) g_[k](nu + qp.idxbx[k](i)) += g(i);
+auto RiccatiIpm<dm>::stage_gradient(const OcpQp<dm>& qp, int k) const noexcept -> VecZ {
+  const VecC& g = ineq_[k].gamma;
+  VecZ gz = f0_[k];
+  if constexpr (dm.ng > 0) {
+    VecU ju;
+    VecX jx;
+    linalg::gemv_transposed<dm.ng, nu, dm.ng, false>(qp.D[k].data(), g.data() + dm.nbx + dm.nbu,
+                                                     ju.data());
+    linalg::gemv_transposed<dm.ng, nx, dm.ng, false>(qp.C[k].data(), g.data() + dm.nbx + dm.nbu,
+                                                     jx.data());
+    gz.template head<nu>() += ju;
+    gz.template tail<nx>() += jx;
   }
+  for (int i = 0; i < dm.nbu; ++i) gz(qp.idxbu[k](i)) += g(dm.nbx + i);
+  if (k == 0) return gz;
+  for (int i = 0; i < dm.nbx; ++i) gz(nu + qp.idxbx[k](i)) += g(i);
+  return gz;
+}
+
+template <Dims dm>
+auto RiccatiIpm<dm>::terminal_gradient(const OcpQp<dm>& qp) const noexcept -> VecX {
   const VecCN& g = ineqN_.gamma;
-  gN_ = f0N_;
-  if constexpr (dm.ngN > 0) gN_.noalias() += qp.CN.transpose() * g.template tail<dm.ngN>();
-  for (int i = 0; i < dm.nbx; ++i) gN_(qp.idxbx[N](i)) += g(i);
+  VecX gN = f0N_;
+  if constexpr (dm.ngN > 0) gN.noalias() += qp.CN.transpose() * g.template tail<dm.ngN>();
+  for (int i = 0; i < dm.nbx; ++i) gN(qp.idxbx[N](i)) += g(i);
+  return gN;
 }
 
 // Right-hand side sweep and forward pass: the step (dx, du) and the new dynamics multipliers.
 template <Dims dm>
 void RiccatiIpm<dm>::solve_newton(const OcpQp<dm>& qp) noexcept {
-  build_gradients(qp);
-  p_[N] = gN_;
+  p_[N] = terminal_gradient(qp);
   VecX v;
   Vec<nzp> gz;
   for (int k = N - 1; k >= 0; --k) {
@@ -45,14 +48,15 @@ void RiccatiIpm<dm>::solve_newton(const OcpQp<dm>& qp) noexcept {
     linalg::gemv<nxp, nx, nxp, false>(P_[k + 1].data(), e_[k].data(), Pe.data());
     v = p_[k + 1] - Pe.template head<nx>();
     jacobian_transposed(qp, k, v.data(), nullptr, gz);
-    gz.template head<nu>() += g_[k].template head<nu>();
+    const VecZ g = stage_gradient(qp, k);
+    gz.template head<nu>() += g.template head<nu>();
     const VecU rbar = gz.template head<nu>();
     kff_[k] = -rbar;
     linalg::cholesky_solve(Lr_[k], kff_[k]);
     if (k == 0) break;
     Vec<nxp> Kr;  // K' rbar
     linalg::gemv<nxp, nu, nxp, false>(Kt_[k].data(), rbar.data(), Kr.data());
-    p_[k] = gz.template segment<nx>(xo) + g_[k].template tail<nx>() + Kr.template head<nx>();
+    p_[k] = gz.template segment<nx>(xo) + g.template tail<nx>() + Kr.template head<nx>();
   }
   dx_[0].setZero();
   for (int k = 0; k < N; ++k) {

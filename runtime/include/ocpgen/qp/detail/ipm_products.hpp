@@ -1,7 +1,7 @@
 #pragma once
 // RiccatiIpm: products with the stage Jacobian [B A; D C] read from the QP's blocks in place.
 
-#include "ocpgen/qp/riccati_ipm.hpp"
+#include "ocpgen/qp/riccati_ipm_class.hpp"
 
 namespace ocpgen::qp {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ocpgen/qp/riccati_ipm.hpp"
+#include "ocpgen/qp/riccati_ipm_class.hpp"
 
 namespace ocpgen::qp {
 
@@ -12,7 +12,7 @@ void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
   double stat = 0.0, eq = 0.0, ineq = 0.0, comp = 0.0, ray_residual = 0.0;
   for (int k = 0; k < N; ++k) {
     const VecJ Jz = stage_product(qp, k, u_[k], x_[k]);
-    ineq_[k].residuals(stage_rows(qp, k, x_[k], u_[k], Jz));
+    ineq_[k].residuals(stage_rows(qp, k, x_[k], u_[k], Jz), slack_weights(qp, k));
     e_[k] = x_[k + 1] - qp.b[k] - Jz.template head<nx>();
     stage_cost_gradient(qp, k);
     eq = std::max(eq, e_[k].cwiseAbs().maxCoeff());
@@ -36,7 +36,7 @@ void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
     stat = std::max(stat, r.template head<nu>().cwiseAbs().maxCoeff());
     if (k > 0) stat = std::max(stat, r.template segment<nx>(xo).cwiseAbs().maxCoeff());
   }
-  ineqN_.residuals(terminal_rows(qp, x_[N]));
+  ineqN_.residuals(terminal_rows(qp, x_[N]), terminal_slack_weights(qp));
   ineq = std::max(ineq, ineqN_.primal_residual_max());
   comp = std::max(comp, ineqN_.complementarity_max());
   stat = std::max(stat, ineqN_.slack_stationarity_max());

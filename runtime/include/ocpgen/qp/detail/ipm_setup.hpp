@@ -5,7 +5,7 @@
 #include <type_traits>
 
 #include "ocpgen/linalg/all_finite.hpp"
-#include "ocpgen/qp/riccati_ipm.hpp"
+#include "ocpgen/qp/riccati_ipm_class.hpp"
 
 namespace ocpgen::qp {
 
@@ -51,9 +51,8 @@ void RiccatiIpm<dm>::clear_workspace() noexcept {
   for (auto* a : {&x_, &p_, &dx_}) for (auto& v : *a) v.setZero();
   for (auto* a : {&pi_, &e_, &pi_new_}) for (auto& v : *a) v.setZero();
   for (auto* a : {&u_, &kff_, &du_}) for (auto& v : *a) v.setZero();
-  for (auto* a : {&f0_, &g_}) for (auto& v : *a) v.setZero();
+  for (auto& v : f0_) v.setZero();
   f0N_.setZero();
-  gN_.setZero();
   for (auto& m : P_) m.setZero();
   for (auto& m : Kt_) m.setZero();
   for (auto& m : Lr_) m.setIdentity();
@@ -72,17 +71,13 @@ bool RiccatiIpm<dm>::load(const OcpQp<dm>& qp) noexcept {
     consistent = consistent && (k == 0 || detail::indices_in(qp.idxbx[k], nx)) &&
                  detail::indices_in(qp.idxbu[k], nu) && detail::indices_in(qp.idxs[k], dm.ng);
     if (!consistent) return false;
-    consistent = ineq_[k].load(lower, upper, present, dm.nbx + dm.nbu, qp.idxs[k], qp.Zl[k],
-                               qp.Zu[k], qp.zl[k], qp.zu[k]) &&
-                 consistent;
+    consistent = ineq_[k].load(lower, upper, present, dm.nbx + dm.nbu, qp.idxs[k]) && consistent;
   }
   VecCN lower, upper;
   lower << qp.lbx[N], qp.lgN;
   upper << qp.ubx[N], qp.ugN;
   if (!detail::indices_in(qp.idxbx[N], nx) || !detail::indices_in(qp.idxsN, dm.ngN)) return false;
-  consistent = ineqN_.load(lower, upper, VecCN::Ones(), dm.nbx, qp.idxsN, qp.ZlN, qp.ZuN, qp.zlN,
-                           qp.zuN) &&
-               consistent;
+  consistent = ineqN_.load(lower, upper, VecCN::Ones(), dm.nbx, qp.idxsN) && consistent;
   n_ineq_ = ineqN_.count();
   for (int k = 0; k < N; ++k) n_ineq_ += ineq_[k].count();
   data_size_ = std::max({1.0, qp.x0.cwiseAbs().maxCoeff(), ineqN_.bound_max()});

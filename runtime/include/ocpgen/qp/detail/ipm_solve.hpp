@@ -2,7 +2,7 @@
 // RiccatiIpm::solve: the Mehrotra predictor-corrector loop.
 #include <algorithm>
 
-#include "ocpgen/qp/riccati_ipm.hpp"
+#include "ocpgen/qp/riccati_ipm_class.hpp"
 
 namespace ocpgen::qp {
 
@@ -13,13 +13,19 @@ bool RiccatiIpm<dm>::converged() const noexcept {
          stats_.res_comp <= options_.tol_comp;
 }
 
+// Every stage's inequalities linearised for the centring target sigma_mu.
+template <Dims dm>
+void RiccatiIpm<dm>::linearise(const OcpQp<dm>& qp, double sigma_mu, bool corrector) noexcept {
+  for (int k = 0; k < N; ++k) ineq_[k].linearise(sigma_mu, corrector, slack_weights(qp, k));
+  ineqN_.linearise(sigma_mu, corrector, terminal_slack_weights(qp));
+}
+
 // One iteration from the linearisation point of evaluate_residuals: the affine-scaling predictor,
 // Mehrotra's centring-corrector through the same factorisation, the step. False on a numerical
 // failure (no step taken).
 template <Dims dm>
 bool RiccatiIpm<dm>::predictor_corrector(const OcpQp<dm>& qp) noexcept {
-  for (auto& in : ineq_) in.linearise(0.0, false);
-  ineqN_.linearise(0.0, false);
+  linearise(qp, 0.0, false);
   if (!factorise(qp)) return false;
   solve_newton(qp);
   if (!step_finite()) return false;
@@ -31,12 +37,7 @@ bool RiccatiIpm<dm>::predictor_corrector(const OcpQp<dm>& qp) noexcept {
   // (ill-conditioned Riccati factors) while the stationarity residual has nothing left to gain.
   const double sigma_mu =
       std::max(std::clamp(ratio * ratio * ratio, 0.0, 1.0) * mu, 1e-3 * options_.tol_comp);
-  for (auto& in : ineq_) {
-    in.store_second_order_term();
-    in.linearise(sigma_mu, true);
-  }
-  ineqN_.store_second_order_term();
-  ineqN_.linearise(sigma_mu, true);
+  linearise(qp, sigma_mu, true);
   solve_newton(qp);
   if (!step_finite()) return false;
   const double tau = options_.fraction_to_boundary;

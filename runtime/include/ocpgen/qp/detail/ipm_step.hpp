@@ -2,7 +2,7 @@
 // RiccatiIpm: step length, the step itself, and the export of the iterate.
 #include <cmath>
 
-#include "ocpgen/qp/riccati_ipm.hpp"
+#include "ocpgen/qp/riccati_ipm_class.hpp"
 
 namespace ocpgen::qp {
 
@@ -62,7 +62,7 @@ void RiccatiIpm<dm>::export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol
     sol.lam_su[k] = in.msu.cwiseProduct(in.lamsu);
     obj += 0.5 * x_[k].dot(qp.Q[k] * x_[k]) + u_[k].dot(qp.S[k] * x_[k]) +
            0.5 * u_[k].dot(qp.R[k] * u_[k]) + qp.q[k].dot(x_[k]) + qp.r[k].dot(u_[k]) +
-           in.slack_cost();
+           in.slack_cost(slack_weights(qp, k));
   }
   sol.x[N] = x_[N];
   const VecCN laml = ineqN_.ml.cwiseProduct(ineqN_.laml), lamu = ineqN_.mu.cwiseProduct(ineqN_.lamu);
@@ -74,7 +74,7 @@ void RiccatiIpm<dm>::export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol
   sol.suN = ineqN_.reported_su();
   sol.lam_slN = ineqN_.msl.cwiseProduct(ineqN_.lamsl);
   sol.lam_suN = ineqN_.msu.cwiseProduct(ineqN_.lamsu);
-  obj += 0.5 * x_[N].dot(qp.Q[N] * x_[N]) + qp.q[N].dot(x_[N]) + ineqN_.slack_cost();
+  obj += 0.5 * x_[N].dot(qp.Q[N] * x_[N]) + qp.q[N].dot(x_[N]) + ineqN_.slack_cost(terminal_slack_weights(qp));
   sol.objective = obj;
 }
 
