@@ -14,6 +14,7 @@ include_guard(GLOBAL)
 function(ocpgen_solver_sources name dir profile out_var)
   set(files ${dir}/${name}_model.cpp ${dir}/${name}_solver.cpp ${dir}/${name}_solver_feedback.cpp
             ${dir}/${name}_solver_preparation.cpp ${dir}/${name}_solver_sqp.cpp
+            ${dir}/${name}_solver_sqp_curvature.cpp
             ${dir}/${name}_solver_qp.cpp ${dir}/${name}_solver_qp_setup.cpp
             ${dir}/${name}_solver_qp_newton.cpp ${dir}/${name}_c_api.cpp)
   if(profile STREQUAL "host")

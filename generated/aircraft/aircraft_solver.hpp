@@ -6,9 +6,10 @@
 // with a full SQP on the same iterate) with the model's parameters, states and controls by name.
 // Nodes are k = 0..N (N = 20).
 // The solver is compiled once, in aircraft_solver.cpp, _solver_feedback.cpp,
-// _solver_preparation.cpp, _solver_sqp.cpp and its QP solver in _solver_qp.cpp,
-// _solver_qp_setup.cpp and _solver_qp_newton.cpp (declared extern here): a file that includes
-// this header compiles only the calls it makes.
+// _solver_preparation.cpp, _solver_sqp.cpp (the SQP's model curvature in
+// _solver_sqp_curvature.cpp) and its QP solver in _solver_qp.cpp, _solver_qp_setup.cpp and
+// _solver_qp_newton.cpp (declared extern here): a file that includes this header compiles only
+// the calls it makes.
 #include <array>
 
 #include <ocpgen/parameter_block.hpp>
@@ -20,6 +21,20 @@ extern template class ocpgen::qp::RiccatiIpm<ocpgen::nlp::qp_dims<aircraft::Mode
 extern template struct ocpgen::nlp::OcpNlp<aircraft::Model>;
 extern template class ocpgen::RtiSolver<aircraft::Model>;
 extern template class ocpgen::SqpSolver<aircraft::Model>;
+
+// The exact Hessian's model curvature as the SQP adds it (in its own file: with the SQP it took
+// the compiler over 0.6 GB); the argument types are those of the NLP's members it is called with.
+namespace aircraft::curvature_arguments {
+using Nlp = ocpgen::nlp::OcpNlp<Model>;
+using Iterate = decltype(Nlp::iterate);
+}  // namespace aircraft::curvature_arguments
+extern template bool ocpgen::nlp::add_model_curvature<aircraft::Model>(
+    decltype(aircraft::curvature_arguments::Nlp::qp)&,
+    const decltype(aircraft::curvature_arguments::Iterate::multipliers)&,
+    ocpgen::Integrator<aircraft::Model>&, const decltype(aircraft::curvature_arguments::Nlp::warm)&,
+    const decltype(aircraft::curvature_arguments::Iterate::x)&,
+    const decltype(aircraft::curvature_arguments::Iterate::u)&,
+    const decltype(aircraft::curvature_arguments::Iterate::p)&) noexcept;
 
 namespace aircraft {
 

@@ -75,6 +75,7 @@ std::vector<GeneratedFile> emit_solver(const ocp::Problem& problem) {
           {problem.name + "_solver_feedback.cpp", render_template("solver_feedback.cpp", data)},
           {problem.name + "_solver_preparation.cpp", render_template("solver_preparation.cpp", data)},
           {problem.name + "_solver_sqp.cpp", render_template("solver_sqp.cpp", data)},
+          {problem.name + "_solver_sqp_curvature.cpp", render_template("solver_sqp_curvature.cpp", data)},
           {problem.name + "_solver_qp.cpp", render_template("solver_qp.cpp", data)},
           {problem.name + "_solver_qp_setup.cpp", render_template("solver_qp_setup.cpp", data)},
           {problem.name + "_solver_qp_newton.cpp", render_template("solver_qp_newton.cpp", data)}};

@@ -67,9 +67,16 @@ TEST(SolverMemory, QpSolverHoldsOneCopyOfTheStageJacobianAndNoneOfTheHessian) {
   EXPECT_LT(sizeof(Ipm), sizeof(Solver::Qp) + 2 * hessian_blocks);
 }
 
+// The QP solver's own state, today about 203 KB (generic build): the Riccati cost matrices as
+// packed triangles (a full padded P per stage would add about 33 KB), the inequality state
+// without the terms that are formed again where read (they were 45 KB), no per-stage gradient.
+TEST(SolverMemory, QpSolverKeepsOnlyWhatCrossesItsSweeps) {
+  EXPECT_LT(sizeof(Ipm), 215'000u);
+}
+
 // A bound on the whole object: today's figure with little room, so that growth is a decision.
-// (A 400 KB solver needs the QP data in the solver's own layout and a smaller inequality state:
-// docs/firmware.md.)
-TEST(SolverMemory, SolverStaysWithinItsBudget) { EXPECT_LE(sizeof(Solver), 850'000u); }
+// (A 400 KB solver needs the QP data in the solver's own layout, symmetric Q storage and a float
+// build: docs/firmware.md.)
+TEST(SolverMemory, SolverStaysWithinItsBudget) { EXPECT_LE(sizeof(Solver), 600'000u); }
 
 }  // namespace

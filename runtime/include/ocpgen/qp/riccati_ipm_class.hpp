@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "ocpgen/linalg/fixed_gemm.hpp"
+#include "ocpgen/linalg/packed_symmetric.hpp"
 #include "ocpgen/linalg/small_cholesky.hpp"
 #include "ocpgen/qp/ocp_qp.hpp"
 #include "ocpgen/qp/stage_inequalities.hpp"
@@ -129,6 +130,7 @@ class RiccatiIpm {
   void add_box_weights(const OcpQp<dm>& qp, int k, Mat<nzp, nz>& H) const noexcept;
   void load_stage(const OcpQp<dm>& qp, int k) noexcept;
   void stage_cost_gradient(const OcpQp<dm>& qp, int k) noexcept;
+  void terminal_cost_matrix(const OcpQp<dm>& qp) noexcept;
   bool factorise(const OcpQp<dm>& qp) noexcept;
   void solve_newton(const OcpQp<dm>& qp) noexcept;
   double max_step() const noexcept;
@@ -164,7 +166,12 @@ class RiccatiIpm {
   std::array<VecX, N> e_;
   std::array<VecZ, N> f0_;
   VecX f0N_;
-  std::array<Mat<nxp, nx>, N + 1> P_;  // rows padded to nxp
+  // Riccati cost matrices: P_{k+1} of stage k packed, the one the factorisation is on in full
+  // (rows padded to nxp) and P_{k+1} e_k, the backward sweep's only use of P, formed by the
+  // factorisation (e does not change between predictor and corrector)
+  std::array<linalg::PackedSymmetric<nx>, N> Pnext_;
+  Mat<nxp, nx> Pw_;
+  std::array<VecX, N> Pe_;
   std::array<VecX, N + 1> p_;
   std::array<Mat<nxp, nu>, N> Kt_;  // K' (du = K dx + kff), rows padded to nxp
   std::array<VecU, N> kff_;

@@ -30,23 +30,28 @@ void RiccatiIpm<dm>::load_stage(const OcpQp<dm>& qp, int k) noexcept {
   H_.template block<nx, nx>(xo, nu) = qp.Q[k];
 }
 
+// P_N = Q_N + C_N' diag(w) C_N + box weights, into Pw_ (its padding rows stay zero) and packed.
+template <Dims dm>
+void RiccatiIpm<dm>::terminal_cost_matrix(const OcpQp<dm>& qp) noexcept {
+  const auto& w = ineqN_.w;
+  auto P = Pw_.template topRows<nx>();
+  P = qp.Q[N];
+  if constexpr (dm.ngN > 0) {
+    const Mat<dm.ngN, nx> WC = w.template tail<dm.ngN>().asDiagonal() * qp.CN;
+    // lazy: the general product's packing set-up costs more than the 22 x 7 x 22 arithmetic
+    P.noalias() += qp.CN.transpose().lazyProduct(WC);
+  }
+  for (int i = 0; i < dm.nbx; ++i) P(qp.idxbx[N](i), qp.idxbx[N](i)) += w(i);
+  Pnext_[N - 1].template pack<nxp>(Pw_.data());
+}
+
 // Backward Riccati factorisation of the condensed Newton matrix (depends on the weights w only):
 // H = [R S; S' Q] + [B A]' P [B A] + [D C]' diag(w) [D C] + box weights (lower triangle only),
 // the two products as one, Jt [P [B A]; diag(w) [D C]]; K = -H_uu^{-1} H_xu', P = H_xx + H_xu K,
-// mirrored to full storage for the next product.
+// mirrored to full storage in Pw_ for the next stage's product and packed for the sweeps.
 template <Dims dm>
 bool RiccatiIpm<dm>::factorise(const OcpQp<dm>& qp) noexcept {
-  {
-    const auto& w = ineqN_.w;
-    auto P = P_[N].template topRows<nx>();
-    P = qp.Q[N];
-    if constexpr (dm.ngN > 0) {
-      const Mat<dm.ngN, nx> WC = w.template tail<dm.ngN>().asDiagonal() * qp.CN;
-      // lazy: the general product's packing set-up costs more than the 22 x 7 x 22 arithmetic
-      P.noalias() += qp.CN.transpose().lazyProduct(WC);
-    }
-    for (int i = 0; i < dm.nbx; ++i) P(qp.idxbx[N](i), qp.idxbx[N](i)) += w(i);
-  }
+  terminal_cost_matrix(qp);
   static_assert(xo + nxp == nzp, "H_xu and H_xx are read with nxp rows from row xo");
   // rows 0..nx-1: P_{k+1} [B A] (written with nxp rows: the padding rows of P are zero, and the
   // rows beyond nx are overwritten by diag(w) [D C] next); [B A] is read transposed from Jt, its
@@ -57,10 +62,13 @@ bool RiccatiIpm<dm>::factorise(const OcpQp<dm>& qp) noexcept {
   H.setZero();
   Jt_.setZero();
   for (int k = N - 1; k >= 0; --k) {
-    linalg::gemm<nxp, nx, nu, nxp, nx, nxg, false, false, false>(P_[k + 1].data(),
-                                                                 qp.B[k].data(), PBA_WDC.data());
+    Vec<nxp> Pe;
+    linalg::gemv<nxp, nx, nxp, false>(Pw_.data(), e_[k].data(), Pe.data());
+    Pe_[k] = Pe.template head<nx>();
+    linalg::gemm<nxp, nx, nu, nxp, nx, nxg, false, false, false>(Pw_.data(), qp.B[k].data(),
+                                                                 PBA_WDC.data());
     linalg::gemm<nxp, nx, nx, nxp, nx, nxg, false, false, false>(
-        P_[k + 1].data(), qp.A[k].data(), PBA_WDC.data() + nxg * nu);
+        Pw_.data(), qp.A[k].data(), PBA_WDC.data() + nxg * nu);
     if constexpr (dm.ng > 0) {
       const auto wg = ineq_[k].w.template tail<dm.ng>();
       for (int j = 0; j < nu; ++j)
@@ -83,11 +91,12 @@ bool RiccatiIpm<dm>::factorise(const OcpQp<dm>& qp) noexcept {
     Kt_[k] = -H.template block<nxp, nu>(xo, 0);
     linalg::cholesky_solve_right(Lr_[k], Kt_[k]);
     if (k == 0) break;
-    Mat<nxp, nx>& P = P_[k];
+    Mat<nxp, nx>& P = Pw_;
     linalg::gemm<nxp, nu, nx, nzp, nxp, nxp, true, true, true, nzp>(
         H.data() + xo, Kt_[k].data(), H.data() + xo + nzp * nu, P.data());
     for (int j = 1; j < nx; ++j)
       for (int i = 0; i < j; ++i) P(i, j) = P(j, i);
+    Pnext_[k - 1].template pack<nxp>(P.data());
   }
   return true;
 }

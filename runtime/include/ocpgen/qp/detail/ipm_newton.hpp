@@ -44,9 +44,7 @@ void RiccatiIpm<dm>::solve_newton(const OcpQp<dm>& qp) noexcept {
   Vec<nzp> gz;
   for (int k = N - 1; k >= 0; --k) {
     // value-function gradient at dx_{k+1} = A dx + B du - e: P (-e) + p (P is symmetric)
-    Vec<nxp> Pe;
-    linalg::gemv<nxp, nx, nxp, false>(P_[k + 1].data(), e_[k].data(), Pe.data());
-    v = p_[k + 1] - Pe.template head<nx>();
+    v = p_[k + 1] - Pe_[k];
     jacobian_transposed(qp, k, v.data(), nullptr, gz);
     const VecZ g = stage_gradient(qp, k);
     gz.template head<nu>() += g.template head<nu>();
@@ -67,7 +65,8 @@ void RiccatiIpm<dm>::solve_newton(const OcpQp<dm>& qp) noexcept {
     dx_[k + 1] = Jdz.template head<nx>() - e_[k];
     ineq_[k].recover(stage_rows(qp, k, dx_[k], du_[k], Jdz));
     Vec<nxp> Pdx;
-    linalg::gemv<nxp, nx, nxp, false>(P_[k + 1].data(), dx_[k + 1].data(), Pdx.data());
+    Pnext_[k].template unpack<nxp>(Pw_.data());
+    linalg::gemv<nxp, nx, nxp, false>(Pw_.data(), dx_[k + 1].data(), Pdx.data());
     pi_new_[k] = p_[k + 1] + Pdx.template head<nx>();
   }
   {

@@ -53,7 +53,9 @@ void RiccatiIpm<dm>::clear_workspace() noexcept {
   for (auto* a : {&u_, &kff_, &du_}) for (auto& v : *a) v.setZero();
   for (auto& v : f0_) v.setZero();
   f0N_.setZero();
-  for (auto& m : P_) m.setZero();
+  for (auto& m : Pnext_) m.lower.setZero();
+  Pw_.setZero();
+  for (auto& v : Pe_) v.setZero();
   for (auto& m : Kt_) m.setZero();
   for (auto& m : Lr_) m.setIdentity();
   for (auto& in : ineq_) in.clear_workspace();
