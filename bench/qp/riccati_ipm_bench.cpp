@@ -1,5 +1,6 @@
-// Cold-start solve time and iterations of RiccatiIpm on the aircraft QP (N = 20, 50, 100 by
-// repeating stages) and on the aircraft QP cut or padded to other state dimensions.
+// Studies of RiccatiIpm on the aircraft QP (tests/qp/data/aircraft_N20.txt): the cold start
+// without the scaled mu0, the price of the KKT residual, and the QP cut or padded to other state
+// dimensions. The aircraft QP itself at N = 20, 50, 100 is ocpgen_bench's BM_QP (bench/ocpgen_bench).
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -7,37 +8,13 @@
 #include "ocp_qp_text.hpp"
 #include "ocpgen/qp/ocp_qp_residual.hpp"
 #include "ocpgen/qp/riccati_ipm.hpp"
+#include "solve_repeatedly.hpp"
 
 namespace ocpgen::qp::test {
 namespace {
 
-// Default options unless `options` is given.
-template <Dims dm>
-void solve_repeatedly(benchmark::State& state, const OcpQp<dm>& qp,
-                      const IpmOptions& options = IpmOptions{}) {
-  auto sol = std::make_unique<OcpQpSolution<dm>>();
-  auto solver = std::make_unique<RiccatiIpm<dm>>();
-  solver->options() = options;
-  Status status = Status::success;
-  for (auto _ : state) {
-    status = solver->solve(qp, *sol);
-    benchmark::DoNotOptimize(sol->objective);
-  }
-  state.counters["iterations"] = solver->stats().iterations;
-  state.counters["solved"] = status == Status::success ? 1.0 : 0.0;
-  state.counters["us_per_iteration"] = benchmark::Counter(
-      solver->stats().iterations, benchmark::Counter::kIsIterationInvariantRate |
-                                      benchmark::Counter::kInvert);
-}
+using bench::solve_repeatedly;
 
-template <int N>
-void BM_Aircraft(benchmark::State& state) {
-  constexpr Dims dm = aircraft_dims(N);
-  auto qp = std::make_unique<OcpQp<dm>>();
-  fill_aircraft_qp(read_ocpqp_text(aircraft_qp_path()), *qp);
-  solve_repeatedly(state, *qp);
-}
-BENCHMARK(BM_Aircraft<20>)->Name("aircraft/N:20")->Unit(benchmark::kMicrosecond);
 
 // The same cold start without IpmOptions::scale_mu0 (mu0 = 1 instead of the largest linear cost
 // term; the default before 2026-12-13).
@@ -50,8 +27,6 @@ void BM_AircraftUnscaledMu0(benchmark::State& state) {
   solve_repeatedly(state, *qp, options);
 }
 BENCHMARK(BM_AircraftUnscaledMu0)->Name("aircraft_unscaled_mu0/N:20")->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Aircraft<50>)->Name("aircraft/N:50")->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Aircraft<100>)->Name("aircraft/N:100")->Unit(benchmark::kMicrosecond);
 
 // The public KKT residual (ocp_qp_residual.hpp) at the IPM's solution: the price of evaluating it
 // once per IPM iteration, against the IPM's per-iteration time above.
