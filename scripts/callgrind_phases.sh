@@ -39,8 +39,9 @@ for path in sorted(glob.glob(os.path.join(out, "callgrind.out*"))):
     label, total = None, None
     with open(path) as f:
         for line in f:
-            if line.startswith("desc: Trigger: Client Request: "):
-                label = line.split(": ", 2)[2].strip()
+            prefix = "desc: Trigger: Client Request: "
+            if line.startswith(prefix):
+                label = line[len(prefix):].strip()
             elif line.startswith(("totals:", "summary:")):
                 total = int(line.split()[1])
     if label is None or total is None:
