@@ -20,7 +20,7 @@ void solve_repeatedly(benchmark::State& state, const OcpQp<dm>& qp, const IpmOpt
     status = solver->solve(qp, *sol);
     benchmark::DoNotOptimize(sol->objective);
   }
-  state.counters["iterations"] = solver->stats().iterations;
+  state.counters["qp_iterations"] = solver->stats().iterations;  // "iterations" is Google Benchmark's own JSON key
   state.counters["solved"] = status == Status::success ? 1.0 : 0.0;
   state.counters["us_per_iteration"] = benchmark::Counter(
       solver->stats().iterations, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
