@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Callgrind instruction counts per phase of the aircraft's real-time iteration (N = 20) at
 # ocpgen_bench's representative points of the U-turn (bench/ocpgen_bench): preparation, feedback,
-# shift, the feedback's QP solved alone, one integrator interval; the mean per call over the
+# shift, the feedback's QP solved alone, one integrator interval, and the preparation and feedback
+# of the advanced-step scheme (RtiScheme::advanced_step); the mean per call over the
 # points, with the smallest and largest. For the build folder given, so that the same count can
 # be read for each instruction set (one folder per OCPGEN_ISA: docs/building.md).
 #   scripts/callgrind_phases.sh [BUILD_DIR]          (default: build)
@@ -49,7 +50,8 @@ for path in sorted(glob.glob(os.path.join(out, "callgrind.out*"))):
     name, calls = label.rsplit(" ", 1)
     phases.setdefault(name, []).append(total / int(calls))
 
-order = ["preparation", "feedback", "shift", "qp", "integrator"]
+order = ["preparation", "feedback", "shift", "qp", "integrator", "advanced_step_preparation",
+         "advanced_step_feedback"]
 if sorted(phases) != sorted(order):
     sys.exit(f"callgrind_phases.sh: expected the phases {order}, found {sorted(phases)}")
 points = len(phases["preparation"])

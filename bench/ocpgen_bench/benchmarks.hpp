@@ -3,7 +3,7 @@
 // and the callgrind mode (callgrind_phases.cpp).
 namespace ocpgen::bench {
 
-void register_rti_aircraft();       // BM_RTI_*/aircraft, BM_Integrator/aircraft (N = 20)
+void register_rti_aircraft();       // BM_RTI_*/aircraft, BM_Integrator/aircraft (N = 20), BM_RTI_*/aircraft_advanced_step
 void register_rti_aircraft_n50();   // BM_RTI_*/aircraft_N50
 void register_rti_aircraft_n100();  // BM_RTI_*/aircraft_N100
 void register_qp();                 // BM_QP/aircraft_N20, _N50, _N100

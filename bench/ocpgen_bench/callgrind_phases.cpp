@@ -5,6 +5,8 @@
 //   preparation, feedback, shift   on a copy of the point's solver, in the order of a step
 //   qp           the QP that feedback solved, cold, by a fresh RiccatiIpm
 //   integrator   the point's N intervals with sensitivities, as its preparation integrates them
+//   advanced_step_preparation, advanced_step_feedback   the same step with RtiScheme::advanced_step
+//                (its own replay's points): the QP in the preparation, the predictor as feedback
 #include <aircraft_solver.hpp>
 #include <valgrind/callgrind.h>
 
@@ -59,6 +61,13 @@ int callgrind_phases() {
         failures += integrator->integrate((*warm)[static_cast<std::size_t>(k)], s.state(k).data(), s.control(k).data(),
                                           s.parameters(k).data(), x_next.data(), Sx.data(), Su.data()) != Status::success;
     });
+  }
+  const auto& advanced = RepresentativePoints<Solver>::get(RtiVariant::advanced_step);
+  for (int i = 0; i < advanced.size(); ++i) {
+    *work = advanced.before(i);
+    Solver::Control u{};
+    dump("advanced_step_preparation 1", [&] { failures += work->preparation() != Status::success; });
+    dump("advanced_step_feedback 1", [&] { failures += work->feedback(advanced.x(i), u) != Status::success; });
   }
   CALLGRIND_STOP_INSTRUMENTATION;
   std::printf("%d points, %d failed calls\n", points.size(), failures);

@@ -4,7 +4,9 @@
 //    points are the closed loop's solver states;
 //  - a step on a copy of a point's solver gives the replay's control at that step, twice, and
 //    leaves the point unchanged: a copy is an independent solver;
-//  - envelope rows are active in the feedback QP's solution at every point.
+//  - envelope rows are active in the feedback QP's solution at every point;
+//  - with the advanced-step scheme, its points are that scheme's: the step's QP was solved in
+//    the preparation and the predictor answered the feedback.
 // Prints one line per check and returns the number of failed checks.
 #include <cstdio>
 #include <cstring>
@@ -16,8 +18,8 @@
 namespace ocpgen::bench {
 
 template <class Solver>
-int check_points(const char* name, bool replays_the_flight) {
-  const auto& points = RepresentativePoints<Solver>::get();
+int check_points(const char* name, bool replays_the_flight, RtiVariant variant = RtiVariant::standard) {
+  const auto& points = RepresentativePoints<Solver>::get(variant);
   const auto& steps = UturnFlight::get().steps();
   int failed = 0;
   const auto report = [&](bool ok, const char* what, int i) {
@@ -40,7 +42,10 @@ int check_points(const char* name, bool replays_the_flight) {
       *work = points.before(i);
       typename Solver::Control u{};
       work->preparation();
+      const long predictor_feedbacks = work->stats().predictor_feedbacks;
       work->feedback(points.x(i), u);
+      if (run == 0 && variant == RtiVariant::advanced_step)
+        report(work->stats().predictor_feedbacks > predictor_feedbacks, "the tangential predictor answered", i);
       repeatable = repeatable && u == points.replayed_control(first_point + i);
       if (run == 0) report(envelope_rows_active(*work) > 0, "envelope rows active", i);
       work->shift();

@@ -20,9 +20,10 @@
 
 namespace ocpgen::bench {
 
-// The RTI schemes the points are replayed with (RtiOptions): each has its own replay, since the
-// scheme decides the iterate every later step starts from.
-enum class RtiVariant { standard };
+// The RTI schemes the points are replayed with (RtiOptions::scheme): each has its own replay,
+// since the scheme decides the iterate every later step starts from. The measured states are the
+// standard scheme's closed loop's in both.
+enum class RtiVariant { standard, advanced_step };
 
 template <class Solver>
 class RepresentativePoints {
@@ -35,8 +36,9 @@ class RepresentativePoints {
 
   // Replayed on first use.
   static const RepresentativePoints& get(RtiVariant variant = RtiVariant::standard) {
-    switch (variant) {
-      case RtiVariant::standard: break;
+    if (variant == RtiVariant::advanced_step) {
+      static const RepresentativePoints advanced_step(RtiVariant::advanced_step);
+      return advanced_step;
     }
     static const RepresentativePoints standard(RtiVariant::standard);
     return standard;
@@ -90,10 +92,8 @@ class RepresentativePoints {
   }
 
   // The scheme's options on a fresh solver.
-  static void configure(Solver&, RtiVariant variant) {
-    switch (variant) {
-      case RtiVariant::standard: break;
-    }
+  static void configure(Solver& solver, RtiVariant variant) {
+    solver.options().scheme = variant == RtiVariant::advanced_step ? RtiScheme::advanced_step : RtiScheme::standard;
   }
 
   std::vector<std::unique_ptr<Solver>> before_, prepared_;

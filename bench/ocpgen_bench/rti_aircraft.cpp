@@ -10,8 +10,12 @@ namespace ocpgen::bench {
 void register_rti_aircraft() {
   register_rti<::aircraft::Solver>("aircraft");
   register_integrator<::aircraft::Solver>("aircraft");
+  register_rti<::aircraft::Solver>("aircraft_advanced_step", RtiVariant::advanced_step);
 }
 
-int check_rti_aircraft() { return check_points<::aircraft::Solver>("aircraft", true); }
+int check_rti_aircraft() {
+  return check_points<::aircraft::Solver>("aircraft", true) +
+         check_points<::aircraft::Solver>("aircraft_advanced_step", false, RtiVariant::advanced_step);
+}
 
 }  // namespace ocpgen::bench

@@ -7,8 +7,10 @@
 //   BM_RTI_Step/<name>         preparation(), feedback(x, u) and shift(): the whole step
 //   BM_Integrator/<name>       one interval with sensitivities, as the preparation integrates it
 //                              (the iterate's x_k, u_k, p_k and interval k's warm start), over k
-// Counters (means over the points): the feedback QP's iterations and the envelope rows active in
-// the feedback QP's solution (node, row pairs).
+// Counters (means over the points): the QP's iterations (the feedback's; with the advanced-step
+// scheme the preparation's at the predicted state, or the fallback's), the envelope rows active in
+// that QP's solution (node, row pairs), and the feedbacks the tangential predictor answered
+// (advanced step; 0 for the standard scheme).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -43,16 +45,22 @@ int envelope_rows_active(const Solver& solver) {
 template <class Solver>
 void rti_counters(benchmark::State& state, const RepresentativePoints<Solver>& points) {
   auto work = std::make_unique<Solver>();
-  double iterations = 0.0, active = 0.0;
+  double iterations = 0.0, active = 0.0, predicted = 0.0;
   for (int i = 0; i < points.size(); ++i) {
-    *work = points.prepared(i);
+    *work = points.before(i);
     typename Solver::Control u{};
+    work->preparation();
+    const int preparation_qp = work->stats().qp_iterations;
+    const long predictor_feedbacks = work->stats().predictor_feedbacks;
     work->feedback(points.x(i), u);
-    iterations += work->stats().qp_iterations;
+    const bool by_predictor = work->stats().predictor_feedbacks > predictor_feedbacks;
+    iterations += by_predictor ? preparation_qp : work->stats().qp_iterations;
+    predicted += by_predictor;
     active += envelope_rows_active(*work);
   }
   state.counters["qp_iterations"] = iterations / points.size();
   state.counters["envelope_rows_active"] = active / points.size();
+  state.counters["predictor_feedbacks"] = predicted / points.size();
 }
 
 enum class RtiPhase { preparation, feedback, step };
@@ -98,8 +106,8 @@ void integrator_interval(benchmark::State& state) {
   }
 }
 
-// Registers the three phases of `name` (and the integrator where asked); the suffix names a
-// variant: "" or "_advanced_step".
+// Registers the three phases of `name` (e.g. "aircraft", "aircraft_advanced_step") with the
+// points of `variant`.
 template <class Solver>
 void register_rti(const std::string& name, RtiVariant variant = RtiVariant::standard) {
   const std::pair<const char*, RtiPhase> phases[] = {

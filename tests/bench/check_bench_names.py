@@ -17,6 +17,9 @@ REQUIRED = [
     "BM_Ipopt_Solve/aircraft",
     "BM_RTI_Step/aircraft_N50",
     "BM_RTI_Step/aircraft_N100",
+    "BM_RTI_Preparation/aircraft_advanced_step",
+    "BM_RTI_Feedback/aircraft_advanced_step",
+    "BM_RTI_Step/aircraft_advanced_step",
 ]
 
 
