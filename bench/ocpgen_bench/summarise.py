@@ -7,7 +7,8 @@
 
 Prints, per file, a Markdown table of each benchmark's median CPU and wall time (microseconds)
 with its counters, then the ratios measured within that run: Ipopt's warm solve over the RTI
-step, and each horizon's step, preparation, feedback and QP over N = 20's. With several files
+step, each horizon's step, preparation, feedback and QP over N = 20's, and each standard RTI
+phase over the advanced-step scheme's. With several files
 (one per instruction set, the same program), also each median over the first file's.
 """
 import json
@@ -57,6 +58,8 @@ def table(path):
             ratio(rows, f"BM_RTI_{phase}/aircraft_{n}", f"BM_RTI_{phase}/aircraft")
     for n in ("N50", "N100"):
         ratio(rows, f"BM_QP/aircraft_{n}", "BM_QP/aircraft_N20")
+    for phase in ("Step", "Preparation", "Feedback"):
+        ratio(rows, f"BM_RTI_{phase}/aircraft", f"BM_RTI_{phase}/aircraft_advanced_step")
     print()
     return rows
 
