@@ -13,6 +13,7 @@
 #include "escape_report.hpp"
 #include "measurement_noise.hpp"
 #include "summary_report.hpp"
+#include "time_series_csv.hpp"
 
 namespace flight {
 
@@ -89,6 +90,8 @@ int fly_campaign_shard(const Scenario& scenario, const CampaignOptions& campaign
                          {"noise", apply.noise}};
     std::ofstream(file) << record.dump(1) << "\n";
     if (!std::filesystem::exists(file)) throw std::runtime_error("cannot write " + file.string());
+    // A run flown alone (--runs 1, to look at one draw) also leaves its time series.
+    if (campaign.runs == 1) write_time_series_csv(std::filesystem::path(file).replace_extension(".csv"), run);
     ++flown;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -61,8 +61,8 @@ class AircraftRtiPolicy {
   // Node data d's active inflated balls (c, R) and the node's position guess p, velocity guess v:
   // with r = p - c split into a along v and a lateral part l, a guess with |r| < R goes to
   // c + a + sqrt(R^2 - |a|^2) l / |l|, the surface point at the same distance along v.
-  // On the line through the centre (|l| < R / 5) the side is fixed instead: away from the other
-  // active centres, or the body's left (e2) when there are none, the same for every node.
+  // On the line through the centre (|l| < R / 5) the side is fixed instead: the pull-up side,
+  // the same for every node.
   // Returns whether xk moved.
   static bool clear_obstacles(const NodeData& d, State& xk) {
     bool moved = false;
@@ -75,7 +75,7 @@ class AircraftRtiPolicy {
       const Eigen::Vector3d along = unit(block(xk, StateIndex::v));
       const double a = std::clamp(r.dot(along), -R, R);
       Eigen::Vector3d side = r - a * along;
-      if (side.norm() < R / 5.0) side = tie_break_side(d, j, xk, along);
+      if (side.norm() < R / 5.0) side = tie_break_side(xk, along);
       const Eigen::Vector3d p = c + a * along + std::sqrt(R * R - a * a) * unit(side);
       for (int i = 0; i < 3; ++i) xk[StateIndex::p + i] = p[i];
       moved = true;
@@ -83,15 +83,12 @@ class AircraftRtiPolicy {
     return moved;
   }
 
-  static Eigen::Vector3d tie_break_side(const NodeData& d, int j, const State& xk,
-                                        const Eigen::Vector3d& along) {
-    Eigen::Vector3d away = Eigen::Vector3d::Zero();
-    for (int i = 0; i < max_obstacles; ++i)
-      if (i != j && d.obstacle_active[i] >= 0.5) away += centre(d, j) - centre(d, i);
-    const Eigen::Vector3d side = away - away.dot(along) * along;
-    if (side.norm() > 1e-6) return side;
-    const Eigen::Vector3d left = block(xk, StateIndex::e2);
-    return left - left.dot(along) * along;
+  // The pull-up side: the body's up axis across the velocity. The wing already lifts that way,
+  // so the escape needs no roll before the lift grows, which at 10 deg/s surface rates decides
+  // the reach (docs/campaigns.md, measured against the side away from the other balls).
+  static Eigen::Vector3d tie_break_side(const State& xk, const Eigen::Vector3d& along) {
+    const Eigen::Vector3d up = block(xk, StateIndex::e3);
+    return up - up.dot(along) * along;
   }
 
   static Eigen::Vector3d centre(const NodeData& d, int j) {
