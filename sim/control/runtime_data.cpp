@@ -54,6 +54,7 @@ NodeData RuntimeData::node(double now, double node_time) const {
   d.Q_N = d.Q;
   d.R = nominal_R();
   d.Qbeta = scenario_.qbeta;
+  if (!d.Qbeta && failure_known(now)) d.Qbeta = failure_qbeta;
   // A slack weight the file gives goes to every row of its family; absent, the model's stays.
   const auto every_row = [](const std::optional<double>& weight, auto& field) {
     if (weight) field.emplace().fill(*weight);

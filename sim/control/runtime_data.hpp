@@ -11,6 +11,13 @@ namespace flight {
 State nominal_Q();
 Control nominal_R();
 
+// The sideslip weight once a failure is known, unless the scenario file sets one. With the
+// aileron frozen the roll comes from the rudder through the yaw rate; a plan that rolls out in
+// coordinated yaw instead of a skid does not overshoot wings level, and on a plant with less lift
+// than the model (a pitch near the wings-level tolerance) that overshoot decided the check
+// (docs/campaigns.md, measured over 30..3000).
+inline constexpr double failure_qbeta = 300.0;
+
 class RuntimeData {
  public:
   explicit RuntimeData(const Scenario& scenario);

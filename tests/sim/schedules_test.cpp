@@ -60,6 +60,17 @@ TEST(RuntimeData, FailureBoundIsKnownOnlyFromTheFailureOn) {
   EXPECT_EQ(after[N].du_max[1], 10.0);
 }
 
+TEST(RuntimeData, SideslipWeightRisesWhenTheFailureIsKnownUnlessTheFileSetsIt) {
+  const std::string failing = "name f\nduration 20\nairspeed 50\narc left 150\nfailure aileron 8\n";
+  const Scenario model_weight = parse(failing);
+  const RuntimeData data(model_weight);
+  EXPECT_FALSE(data.node(7.5, 12.0).Qbeta);  // before the failure: the model file's value
+  ASSERT_TRUE(data.node(8.0, 8.0).Qbeta);
+  EXPECT_EQ(*data.node(8.0, 8.0).Qbeta, failure_qbeta);
+  const Scenario file_weight = parse(failing + "qbeta 2\n");
+  EXPECT_EQ(*RuntimeData(file_weight).node(9.0, 9.0).Qbeta, 2.0);
+}
+
 TEST(RuntimeData, LevelFlightFreesTheHeading) {
   const Scenario s = parse(
       "name f\nduration 20\nairspeed 50\narc left 150\nfailure aileron 8\nlevel-flight 8 0\n");
