@@ -56,6 +56,21 @@ TEST(FlightCampaignCli, WritesOneReproducibleFilePerRunWhateverTheShard) {
             read_json(whole / "runs" / "uturn-12.json")["draw"]);
 }
 
+TEST(FlightCampaignCli, ARunFlownAloneAlsoWritesItsTimeSeries) {
+  const fs::path alone = fresh_folder("alone"), many = fresh_folder("many");
+  ASSERT_EQ(run("--scenario uturn --duration 2 --runs 1 --seed 12 --scenarios-dir " + scenarios +
+                " --out " + alone.string()), 0);
+  std::ifstream csv(alone / "runs" / "uturn-12.csv");
+  std::string header, line;
+  ASSERT_TRUE(std::getline(csv, header));
+  EXPECT_EQ(header.rfind("t,step,sampling_instant,p_x", 0), 0u) << header;
+  int rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 41);  // 2 s at 0.05 s, both ends
+  ASSERT_EQ(run(campaign(many, "")), 0);
+  EXPECT_FALSE(fs::exists(many / "runs" / "uturn-12.csv"));  // a campaign writes JSON only
+}
+
 TEST(FlightCampaignCli, BadShardsAndOptionsWithoutRunsExitWith2) {
   const fs::path out = fresh_folder("errors");
   EXPECT_EQ(run(campaign(out, "--shard 3/2")), 2);
