@@ -28,9 +28,16 @@ int check_points(const char* name, bool replays_the_flight, RtiVariant variant =
     failed += !ok;
   };
   if (replays_the_flight) {
-    bool same = true;
-    for (std::size_t s = 0; s < steps.size(); ++s) same = same && points.replayed_control(static_cast<int>(s)) == steps[s].u;
-    report(same, "the replay applies the closed loop's controls", -1);
+    std::size_t first_difference = steps.size();
+    for (std::size_t s = steps.size(); s-- > 0;)
+      if (points.replayed_control(static_cast<int>(s)) != steps[s].u) first_difference = s;
+    report(first_difference == steps.size(), "the replay applies the closed loop's controls", -1);
+    if (first_difference < steps.size()) {
+      const auto& a = points.replayed_control(static_cast<int>(first_difference));
+      const auto& b = steps[first_difference].u;
+      std::printf("     first at t = %.1f s: replay %.17g %.17g %.17g %.17g, closed loop %.17g %.17g %.17g %.17g\n",
+                  steps[first_difference].t, a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]);
+    }
   }
   auto work = std::make_unique<Solver>();
   std::vector<unsigned char> original(sizeof(Solver));
