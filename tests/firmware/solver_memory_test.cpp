@@ -39,6 +39,7 @@ constexpr Part kParts[] = {
     {"integrator warm starts (one per interval)", M::N * sizeof(Integrator::WarmStart)},
     {"parameters, iterate, constraint values", kIterateBytes},
     {"workspace: a node's residual Jacobian or the line-search trial point", kWorkspaceBytes},
+    {"advanced-step predictor (applied and predicted state, first-stage gain)", sizeof(ocpgen::AdvancedStep<M>)},
 };
 
 std::size_t parts_total() {
