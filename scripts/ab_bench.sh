@@ -3,7 +3,7 @@
 # alternately in one session so that the machine's load falls on both alike (compare the ratio,
 # not the times). Usage:
 #   scripts/ab_bench.sh REV TARGET [ROUNDS] [-- benchmark flags...]
-#   scripts/ab_bench.sh HEAD~1 qp_bench 5 -- --benchmark_filter=aircraft/N:20
+#   scripts/ab_bench.sh HEAD~1 ocpgen_bench 5 -- --benchmark_filter=BM_QP/aircraft_N20
 # REV is built in build-ab/<rev> from a git worktree of REV (no effect on the checkout); the working
 # tree in build-ab/work. Extra CMake flags (an instruction set, say) come from $AB_CMAKE_FLAGS.
 set -euo pipefail

@@ -19,6 +19,9 @@ const UturnFlight& UturnFlight::get() {
 
 UturnFlight::UturnFlight() : scenario_(flight::load_scenario(OCPGEN_SCENARIOS_DIR "/uturn.scn")) {
   auto solver = std::make_unique<::aircraft::Solver>();
+  // The standard scheme's flight, whatever RtiOptions' default: its replay is checked to the bit
+  // (point_checks.hpp), the advanced step's replays its measured states.
+  solver->options().scheme = RtiScheme::standard;
   flight::AircraftRtiController controller(*solver, "nmpc");
   flight::SimulationOptions options;
   options.duration = (first_point + points) * flight::sampling;
