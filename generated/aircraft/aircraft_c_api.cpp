@@ -61,6 +61,10 @@ int aircraft_solver_feedback(aircraft_solver* solver, const double x0[AIRCRAFT_N
 
 void aircraft_solver_shift(aircraft_solver* solver) { solver_of(solver).shift(); }
 
+void aircraft_solver_set_advanced_step(aircraft_solver* solver, int on) {
+  solver_of(solver).options().scheme = on != 0 ? ocpgen::RtiScheme::advanced_step : ocpgen::RtiScheme::standard;
+}
+
 const char* aircraft_solver_status_text(int status) {
   if (status < 0 || status >= AIRCRAFT_STATUS_COUNT) return "unknown";
   return ocpgen::to_string(static_cast<ocpgen::Status>(status));

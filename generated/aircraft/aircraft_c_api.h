@@ -55,6 +55,10 @@ void aircraft_solver_initialize(aircraft_solver* solver, const double x0[AIRCRAF
 int aircraft_solver_preparation(aircraft_solver* solver);
 int aircraft_solver_feedback(aircraft_solver* solver, const double x0[AIRCRAFT_NX], double u0[AIRCRAFT_NU]);
 void aircraft_solver_shift(aircraft_solver* solver);
+/* The RTI scheme (ocpgen::RtiScheme): 1, the default, the advanced step (the QP in the
+ * preparation, solved at the state the shift predicted; the feedback a first-order correction of
+ * its control); 0 the standard scheme (the QP in the feedback, at the measured state). */
+void aircraft_solver_set_advanced_step(aircraft_solver* solver, int on);
 const char* aircraft_solver_status_text(int status);
 
 /* The current plan: state of node k (0..N), control of interval k (0..N-1); -1 for k out of range. */

@@ -163,7 +163,7 @@ TEST(AdvancedStep, AMovedIterateMakesTheFeedbackSolveTheQpAtTheMeasuredState) {
   Control u{};
   ASSERT_EQ(solver->feedback(x, u), Status::success);
   EXPECT_EQ(solver->stats().predictor_fallbacks, fallbacks + 1);
-  EXPECT_EQ(solver->stats().qp_solves, solves + 1) << "one QP, at x0, by feedback's own preparation";
+  EXPECT_EQ(solver->stats().qp_solves, solves + 1) << "one QP, at x0, after feedback's own preparation";
   EXPECT_EQ(solver->state(0), x);
 }
 

@@ -123,16 +123,18 @@ Status RtiSolver<M>::feedback(const State& x0, Control& u0) noexcept {
   const bool advanced = finite && options_.scheme == RtiScheme::advanced_step;
   Status s = finite ? Status::success : Status::nonfinite_input;
   const bool predicted = advanced && advanced_.answers(nlp_, x0, options_.max_prediction_deviation, stats_);
-  // advanced_step without a QP at a prediction: feedback's own preparation then linearises at x0
-  // and solves the QP there.
-  const bool prepare = finite && !predicted && !nlp_.state.prepared();
-  if (advanced && prepare) it.x[0] = x0;
   if (predicted) {
     s = nlp_.model_defined_at(x0) ? advanced_.qp_status() : Status::numerical_failure;
   } else if (s == Status::success) {
-    if (prepare) s = prepare_for_feedback(x0);
+    // Otherwise the standard feedback, whose own preparation (if one is due) solves no QP at the
+    // plan's x_0: the QP at x0 follows.
+    if (!nlp_.state.prepared()) {
+      options_.scheme = RtiScheme::standard;
+      s = prepare_for_feedback(x0);
+      options_.scheme = advanced ? RtiScheme::advanced_step : options_.scheme;
+    }
     if (s == Status::success && !nlp_.model_defined_at(x0)) s = Status::numerical_failure;
-    if (s == Status::success) s = advanced && prepare ? advanced_.qp_status() : solve_feedback_qp(x0);
+    if (s == Status::success) s = solve_feedback_qp(x0);
   }
   if (Nlp::usable(s, options_.accept_capped_qp)) {
     it.point_along_step(nlp_.qp_solution, 1.0, it.x, it.u);
