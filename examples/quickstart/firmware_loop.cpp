@@ -11,9 +11,9 @@ void control_loop(int steps) {
   solver.set_du_max_all({10.0, 10.0, 10.0});      // one typed setter per model parameter
   for (int step = 0; step < steps; ++step) {      // firmware: for (;;)
     for (int k = 0; k <= aircraft::Solver::N; ++k) solver.set_x_ref(k, board::state_reference(k));
-    solver.preparation();                         // integrate, linearise: before the measurement
+    solver.preparation();                         // integrate, linearise, QP at the predicted x0
     board::wait_for_tick();
-    const ocpgen::Status s = solver.feedback(board::read_state(), u);  // x0 in, QP solved, u0 out
+    const ocpgen::Status s = solver.feedback(board::read_state(), u);  // x0 in, u0 out in microseconds
     board::apply(u, s);                           // s != success: u is the safe control
     solver.shift();                               // the plan one interval on
   }
