@@ -30,20 +30,26 @@ std::unique_ptr<Solver> advanced_solver() {
   return solver;
 }
 
-// A few closed-loop steps from 0.4 rad, the plant the model's own integrator, so the plan is
-// non-trivial; ends after shift() and preparation(), x the plant's next state.
+// `steps` real-time iterations in closed loop, the plant the model's own integrator; then one
+// more preparation. x becomes the plant's next state, u the last control applied.
+void fly(Solver& solver, int steps, State& x, Control& u) {
+  ocpgen::Integrator<M> plant;
+  for (int step = 0; step < steps; ++step) {
+    EXPECT_EQ(solver.preparation(), Status::success);
+    EXPECT_EQ(solver.feedback(x, u), Status::success);
+    plant.integrate(x.data(), u.data(), M::default_parameters.data(), x.data(), nullptr, nullptr);
+    solver.shift();
+  }
+  EXPECT_EQ(solver.preparation(), Status::success);
+}
+
+// A few closed-loop steps from 0.4 rad, so the plan is non-trivial; ends after shift() and
+// preparation(), x the plant's next state.
 std::unique_ptr<Solver> running_solver(State& x) {
   auto solver = advanced_solver();
-  ocpgen::Integrator<M> plant;
   x = {0.4, 0.0};
   Control u{};
-  for (int step = 0; step < 4; ++step) {
-    EXPECT_EQ(solver->preparation(), Status::success);
-    EXPECT_EQ(solver->feedback(x, u), Status::success);
-    plant.integrate(x.data(), u.data(), M::default_parameters.data(), x.data(), nullptr, nullptr);
-    solver->shift();
-  }
-  EXPECT_EQ(solver->preparation(), Status::success);
+  fly(*solver, 4, x, u);
   return solver;
 }
 
@@ -234,20 +240,13 @@ TEST(AdvancedStep, ClosedLoopCostsWhatTheStandardSchemesDoes) {
 
 TEST(AdvancedStep, NoAllocationInAnyPhase) {
   auto solver = advanced_solver();
-  ocpgen::Integrator<M> plant;
   State x{0.3, 0.0};
   Control u{};
   const long before = ocpgen::testing::allocation_count();
   auto probe = std::make_unique<int>(1);  // the counter is live
   ASSERT_EQ(ocpgen::testing::allocation_count() - before, 1);
   probe.reset();
-  for (int step = 0; step < 5; ++step) {
-    EXPECT_EQ(solver->preparation(), Status::success);
-    EXPECT_EQ(solver->feedback(x, u), Status::success);
-    plant.integrate(x.data(), u.data(), M::default_parameters.data(), x.data(), nullptr, nullptr);
-    solver->shift();
-  }
-  EXPECT_EQ(solver->preparation(), Status::success);
+  fly(*solver, 5, x, u);
   EXPECT_EQ(solver->feedback({NAN, 0.0}, u), Status::nonfinite_input);
   EXPECT_EQ(solver->feedback({x[0] + 0.3, x[1]}, u), Status::success);  // the fallback
   EXPECT_EQ(ocpgen::testing::allocation_count() - before, 1);
