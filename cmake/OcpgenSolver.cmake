@@ -50,13 +50,14 @@ function(ocpgen_solver_library target)
   endif()
 endfunction()
 
-# ocpgen_add_solver(<target> MODEL <file> [NAME <n>] [PRECISION double] [PROFILE host|firmware]
-#                   [OUTPUT_DIR <dir>])
+# ocpgen_add_solver(<target> MODEL <file> [NAME <n>] [PRECISION double|float]
+#                   [PROFILE host|firmware] [OUTPUT_DIR <dir>])
 # Generates the solver of MODEL at build time into OUTPUT_DIR (default: <binary dir>/<target>;
 # a folder inside the build tree is cleared first),
 # again whenever the model, a file it includes or the generator changes (a depfile), and builds it
 # as the static library <target> (ocpgen_solver_library). NAME is the C++ namespace and the file
-# prefix (default: the model file's stem). The generator is the target named by
+# prefix (default: the model file's stem). PRECISION is the one scalar type of the generated code
+# and of the runtime it instantiates (default double; docs/precision.md). The generator is the target named by
 # OCPGEN_GENERATOR_TARGET (ocpgen in this repository, ocpgen::ocpgen from the package).
 function(ocpgen_add_solver target)
   cmake_parse_arguments(ARG "" "MODEL;NAME;PRECISION;PROFILE;OUTPUT_DIR" "" ${ARGN})
@@ -66,9 +67,10 @@ function(ocpgen_add_solver target)
   if(NOT ARG_MODEL)
     message(FATAL_ERROR "ocpgen_add_solver(${target}): MODEL <file> is required")
   endif()
-  if(ARG_PRECISION AND NOT ARG_PRECISION STREQUAL "double")
-    message(FATAL_ERROR "ocpgen_add_solver(${target}): PRECISION ${ARG_PRECISION} is not supported; "
-                        "the generated solver is double precision only (PRECISION double)")
+  if(NOT ARG_PRECISION)
+    set(ARG_PRECISION double)
+  elseif(NOT ARG_PRECISION MATCHES "^(double|float)$")
+    message(FATAL_ERROR "ocpgen_add_solver(${target}): PRECISION must be double or float, not '${ARG_PRECISION}'")
   endif()
   if(NOT ARG_PROFILE)
     set(ARG_PROFILE host)
@@ -99,7 +101,7 @@ function(ocpgen_add_solver target)
     OUTPUT ${all_sources} ${headers}
     ${clear}
     COMMAND ${OCPGEN_GENERATOR_TARGET} generate ${model} -o ${ARG_OUTPUT_DIR} --name ${ARG_NAME}
-            --depfile ${depfile}
+            --depfile ${depfile} --precision ${ARG_PRECISION}
     DEPENDS ${model} ${OCPGEN_GENERATOR_TARGET}
     DEPFILE ${depfile}
     COMMENT "ocpgen: generating the solver ${ARG_NAME} from ${ARG_MODEL}"

@@ -49,6 +49,26 @@ endfunction()
 mps2_an500_image(aircraft_steps aircraft_steps_main.cpp)
 target_link_libraries(aircraft_steps PRIVATE aircraft_firmware)
 
+# The aircraft in float (PRECISION float) for the single-precision FPU (fpv5-sp-d16), when the host
+# build hands over the folder it generated it into (tests/firmware passes aircraft_f): the same
+# steps as aircraft_steps, every object of the image built with the single-precision FPU.
+set(OCPGEN_AIRCRAFT_FLOAT_DIR "" CACHE PATH "Folder of the generated float aircraft solver aircraft_f (optional)")
+if(OCPGEN_AIRCRAFT_FLOAT_DIR)
+  set(single_precision_fpu -mfpu=fpv5-sp-d16)
+  ocpgen_solver_sources(aircraft_f ${OCPGEN_AIRCRAFT_FLOAT_DIR} firmware aircraft_f_sources)
+  add_library(aircraft_f_firmware STATIC ${aircraft_f_sources})
+  target_include_directories(aircraft_f_firmware PUBLIC ${OCPGEN_ROOT}/runtime/include ${OCPGEN_AIRCRAFT_FLOAT_DIR})
+  target_include_directories(aircraft_f_firmware SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
+  target_compile_definitions(aircraft_f_firmware PUBLIC OCPGEN_AIRCRAFT_F_FIRMWARE)
+  target_compile_options(aircraft_f_firmware PRIVATE ${warnings_and_stack} -Wdouble-promotion ${single_precision_fpu})
+  mps2_an500_image(aircraft_float_steps aircraft_steps_main.cpp)
+  target_compile_definitions(aircraft_float_steps PRIVATE OCPGEN_STEPS_SOLVER=aircraft_f
+                                                          [[OCPGEN_STEPS_HEADER="aircraft_f_solver.hpp"]])
+  target_compile_options(aircraft_float_steps PRIVATE ${single_precision_fpu})
+  target_link_options(aircraft_float_steps PRIVATE ${single_precision_fpu})
+  target_link_libraries(aircraft_float_steps PRIVATE aircraft_f_firmware)
+endif()
+
 # Two solvers in one image through their C interfaces, when the host build hands over a second
 # generated solver (tests/firmware passes the cart-pole it generates at build time).
 set(OCPGEN_CARTPOLE_DIR "" CACHE PATH "Folder of the generated cart-pole solver (optional)")

@@ -4,9 +4,19 @@
 // 50 m/s) moving along +x, the reference as the initial guess, and a measured state 2 m below and
 // 1 m/s to the side of it, so that the first QPs have work to do. After each feedback the next
 // measurement is the plan's predicted state: no plant model is needed on either side.
+// The solver is the committed double one (aircraft) unless the build names another generated from
+// the same model: OCPGEN_STEPS_SOLVER (its namespace) and OCPGEN_STEPS_HEADER (its solver header),
+// as the float image and its host twin do (aircraft_f, PRECISION float).
+#if defined(OCPGEN_STEPS_SOLVER)
+#include OCPGEN_STEPS_HEADER
+namespace steps_solver = OCPGEN_STEPS_SOLVER;
+#else
 #include <aircraft_solver.hpp>
+namespace steps_solver = aircraft;
+#endif
 
 namespace firmware {
+namespace aircraft = ::steps_solver;
 
 inline constexpr int kSteps = 4;
 
@@ -14,7 +24,7 @@ inline void start_straight_and_level(aircraft::Solver& solver) noexcept {
   using State = aircraft::Solver::State;
   constexpr int N = aircraft::Model::N;
   const State trim = solver.x_ref(0);
-  const double speed = trim[aircraft::StateIndex::v];
+  const auto speed = trim[aircraft::StateIndex::v];
   aircraft::Solver::Control u_guess{};
   u_guess[aircraft::ControlIndex::u4ref] = trim[aircraft::StateIndex::u4];
   for (int k = 0; k <= N; ++k) {
@@ -28,8 +38,8 @@ inline void start_straight_and_level(aircraft::Solver& solver) noexcept {
 
 inline aircraft::Solver::State first_measurement(const aircraft::Solver& solver) noexcept {
   aircraft::Solver::State x0 = solver.state(0);
-  x0[aircraft::StateIndex::p + 2] -= 2.0;  // 2 m low
-  x0[aircraft::StateIndex::v + 1] += 1.0;  // 1 m/s sideways
+  x0[aircraft::StateIndex::p + 2] -= 2;  // 2 m low
+  x0[aircraft::StateIndex::v + 1] += 1;  // 1 m/s sideways
   return x0;
 }
 

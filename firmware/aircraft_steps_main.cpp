@@ -15,7 +15,15 @@ namespace {
 
 // The solver is a static object: its ~1 MB would never fit a stack, and a function-local static
 // would need a thread-safe guard (__cxa_guard_acquire).
-aircraft::Solver solver;
+steps_solver::Solver solver;
+
+#define OCPGEN_NAME_OF(solver) #solver
+#define OCPGEN_SOLVER_NAME(solver) OCPGEN_NAME_OF(solver)
+#if defined(OCPGEN_STEPS_SOLVER)
+constexpr const char* solver_name = OCPGEN_SOLVER_NAME(OCPGEN_STEPS_SOLVER);
+#else
+constexpr const char* solver_name = "aircraft";
+#endif
 
 // 1,000,000 iterations of `subs; bne`: 2,000,000 instructions (plus the two that set up r0)
 std::uint32_t calibration_ticks(const firmware::ApbTimer& timer) noexcept {
@@ -68,8 +76,10 @@ int main() {
     sh::write("\n");
   };
   firmware::run_steps(solver, out, time);
-  sh::write("sizeof(aircraft::Solver) ");
-  sh::write_int(static_cast<long>(sizeof(aircraft::Solver)));
+  sh::write("sizeof(");
+  sh::write(solver_name);
+  sh::write("::Solver) ");
+  sh::write_int(static_cast<long>(sizeof(steps_solver::Solver)));
   sh::write("\n");
   return all_succeeded ? 0 : 1;
 }

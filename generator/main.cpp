@@ -43,6 +43,8 @@ int main(int argc, char** argv) {
   generate_command->add_option("-o,--output", generate.output, "output folder (replaced as a whole on success)")->required();
   generate_command->add_option("--name", generate.name, "C++ namespace of the generated code (default: the file's stem)");
   generate_command->add_option("--depfile", generate.depfile, "also write FILE: the generated files' dependencies (Makefile syntax)");
+  generate_command->add_option("--precision", generate.precision, "scalar type of the generated solver: double (default) or float")
+      ->check(CLI::IsMember({"double", "float"}));
 
   std::string check_model;
   CLI::App* check_command = app.add_subcommand("check", "check MODEL and print its sizes, sparsity and operation counts");

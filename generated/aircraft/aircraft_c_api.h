@@ -5,7 +5,8 @@
  * (for example a static array); nothing is allocated and nothing is global, so any number of
  * solvers of any number of models live in one program. Every name carries the prefix aircraft_.
  * Status codes: 0 success; otherwise the control written is the safe one (docs/architecture.md).
- * Arrays are in the model's order (states and controls as declared, matrices column-major). */
+ * Arrays are in the model's order (states and controls as declared, matrices column-major).
+ * Every number is a double: the precision this solver was generated for. */
 #ifndef AIRCRAFT_C_API_H
 #define AIRCRAFT_C_API_H
 

@@ -15,6 +15,7 @@
 namespace aircraft {
 
 struct Model {
+  using Scalar = double;  // every argument, constant and result (ocpgen generate --precision)
   static constexpr int nx = 22;
   static constexpr int nu = 4;
   static constexpr int np = 116;

@@ -18,6 +18,7 @@ struct GenerateOptions {
   std::string output;
   std::string name;  // C++ namespace; the model file's stem if empty
   std::string depfile;  // if set, a Makefile-syntax list of the files read (for build systems)
+  std::string precision = "double";  // the generated code's scalar: double or float
 };
 int run_generate(const GenerateOptions& options);
 

@@ -33,6 +33,7 @@ int run_generate(const GenerateOptions& options) {
   std::vector<std::string> sources;
   std::optional<ocp::Problem> problem = load_or_report(options.model, options.name, &sources);
   if (!problem) return exit_model_error;
+  problem->precision = options.precision == "float" ? ocp::Precision::float_ : ocp::Precision::double_;
   const std::vector<std::filesystem::path> keep(sources.begin(), sources.end());
   try {
     check_output_folder(options.output, keep);  // before the (slow) emission

@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "emit/cpp_function.hpp"
 #include "emit/names.hpp"
 #include "emit/template_renderer.hpp"
 
@@ -21,7 +22,7 @@ const std::vector<std::pair<int, std::string>>& statuses() {
   return all;
 }
 
-TemplateData parameter_data(const ocp::Parameter& p) {
+TemplateData parameter_data(const ocp::Parameter& p, const std::string& real) {
   TemplateData d;
   const bool scalar = p.size() == 1;
   d.set("symbol", p.name);
@@ -31,7 +32,7 @@ TemplateData parameter_data(const ocp::Parameter& p) {
   } else {
     d.set("comment", p.comment);
   }
-  d.set("c_value", scalar ? std::string("double value") : fmt::format("const double value[{}]", p.size()));
+  d.set("c_value", scalar ? real + " value" : fmt::format("const {} value[{}]", real, p.size()));
   d.set("cpp_value", scalar ? std::string("value") : fmt::format("array_of<{}>(value)", p.size()));
   return d;
 }
@@ -75,8 +76,10 @@ std::vector<GeneratedFile> emit_c_api(const ocp::Problem& problem) {
   data.set("alignment", "64");  // Eigen's largest (AVX-512); a smaller target needs less
   data.set("statuses", status_list());
   data.set("status_count", std::to_string(statuses().size()));
+  const std::string real = cpp_scalar(problem.precision);
+  data.set("scalar", real);
   TemplateData params{TemplateData::type::list};
-  for (const ocp::Parameter& p : problem.parameters) params.push_back(parameter_data(p));
+  for (const ocp::Parameter& p : problem.parameters) params.push_back(parameter_data(p, real));
   data.set("parameters", params);
   return {{problem.name + "_c_api.h", render_template("c_api.h", data)},
           {problem.name + "_c_api.cpp", render_template("c_api.cpp", data)}};

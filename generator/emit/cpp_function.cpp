@@ -31,11 +31,17 @@ std::string join_ints(const std::vector<int>& v) {
 
 }  // namespace
 
-std::string cpp_number(double value) {
-  if (std::isnan(value)) return "std::numeric_limits<double>::quiet_NaN()";
-  if (std::isinf(value)) return value > 0 ? "std::numeric_limits<double>::infinity()" : "(-std::numeric_limits<double>::infinity())";
-  std::string s = fmt::format("{:.17g}", value);
+const char* cpp_scalar(ocp::Precision precision) { return precision == ocp::Precision::float_ ? "float" : "double"; }
+
+std::string cpp_number(double value, ocp::Precision precision) {
+  const bool single = precision == ocp::Precision::float_;
+  if (single) value = static_cast<float>(value);  // beyond float's range: infinity, as the compiler would
+  const std::string limits = fmt::format("std::numeric_limits<{}>::", cpp_scalar(precision));
+  if (std::isnan(value)) return limits + "quiet_NaN()";
+  if (std::isinf(value)) return value > 0 ? limits + "infinity()" : "(-" + limits + "infinity())";
+  std::string s = single ? fmt::format("{:.9g}", static_cast<float>(value)) : fmt::format("{:.17g}", value);
   if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  if (single) s += "f";
   return value < 0 || std::signbit(value) ? "(" + s + ")" : s;
 }
 
@@ -82,6 +88,7 @@ std::string emit_function(const CppFunction& f) {
   std::vector<Expr> all;
   for (const CppOutput& o : f.outputs) all.insert(all.end(), o.entries.begin(), o.entries.end());
   std::string body;
+  const char* scalar = cpp_scalar(f.precision);
   std::set<std::string> taken;
   for (const CppInput& in : f.inputs) taken.insert(in.name);
   for (const CppOutput& o : f.outputs) taken.insert(o.name);
@@ -95,7 +102,7 @@ std::string emit_function(const CppFunction& f) {
       continue;
     }
     if (n.op == expr::Op::constant) {
-      spelling[id] = cpp_number(n.value);
+      spelling[id] = cpp_number(n.value, f.precision);
       continue;
     }
     const std::string* hint = g->name_of(id);
@@ -106,21 +113,23 @@ std::string emit_function(const CppFunction& f) {
     const auto& info = expr::op_info(n.op);
     std::string a[3];
     for (int i = 0; i < info.arity; ++i) a[i] = spelling.at(n.args[i]);
-    body += fmt::format("{}  const double {} = {};\n", f.indent, name, fmt::format(fmt::runtime(info.cpp), a[0], a[1], a[2]));
+    // {3} and {4} in a spelling are the literals one and zero of the scalar (comparisons' results).
+    const std::string spelt = fmt::format(fmt::runtime(info.cpp), a[0], a[1], a[2], cpp_number(1.0, f.precision), cpp_number(0.0, f.precision));
+    body += fmt::format("{}  const {} {} = {};\n", f.indent, scalar, name, spelt);
     spelling[id] = name;
   }
   for (const CppOutput& o : f.outputs) {
     if (!o.comment.empty()) body += fmt::format("{}  // {}\n", f.indent, o.comment);
     for (std::size_t k = 0; k < o.entries.size(); ++k) {
       const Expr& e = o.entries[k];
-      body += fmt::format("{}  {}[{}] = {};\n", f.indent, o.name, k, e.is_literal() ? cpp_number(e.constant_value()) : spelling.at(e.id()));
+      body += fmt::format("{}  {}[{}] = {};\n", f.indent, o.name, k, e.is_literal() ? cpp_number(e.constant_value(), f.precision) : spelling.at(e.id()));
     }
   }
   std::string params;
   for (const CppInput& in : f.inputs)
-    params += fmt::format("{}{}const double* {}", params.empty() ? "" : ", ", used_inputs.count(in.name) ? "" : "[[maybe_unused]] ", in.name);
+    params += fmt::format("{}{}const {}* {}", params.empty() ? "" : ", ", used_inputs.count(in.name) ? "" : "[[maybe_unused]] ", scalar, in.name);
   for (const CppOutput& o : f.outputs)
-    params += fmt::format("{}{}double* {}", params.empty() ? "" : ", ", o.entries.empty() ? "[[maybe_unused]] " : "", o.name);
+    params += fmt::format("{}{}{}* {}", params.empty() ? "" : ", ", o.entries.empty() ? "[[maybe_unused]] " : "", scalar, o.name);
   std::string text;
   if (!f.comment.empty()) text += fmt::format("{}// {}\n", f.indent, f.comment);
   text += fmt::format("{0}{1}{2}void {3}({4}) noexcept {{\n{5}{0}}}\n", f.indent, f.qualifiers, f.qualifiers.empty() ? "" : " ", f.name, params, body);
@@ -129,8 +138,9 @@ std::string emit_function(const CppFunction& f) {
 
 std::string emit_declaration(const CppFunction& f) {
   std::string params;
-  for (const CppInput& in : f.inputs) params += fmt::format("{}const double* {}", params.empty() ? "" : ", ", in.name);
-  for (const CppOutput& o : f.outputs) params += fmt::format("{}double* {}", params.empty() ? "" : ", ", o.name);
+  const char* scalar = cpp_scalar(f.precision);
+  for (const CppInput& in : f.inputs) params += fmt::format("{}const {}* {}", params.empty() ? "" : ", ", scalar, in.name);
+  for (const CppOutput& o : f.outputs) params += fmt::format("{}{}* {}", params.empty() ? "" : ", ", scalar, o.name);
   std::string text;
   if (!f.comment.empty()) text += fmt::format("{}// {}\n", f.indent, f.comment);
   text += fmt::format("{}{}{}void {}({}) noexcept;\n", f.indent, f.qualifiers, f.qualifiers.empty() ? "" : " ", f.name, params);

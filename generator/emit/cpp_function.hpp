@@ -1,7 +1,7 @@
 #pragma once
 // Straight-line C++ for a function of expressions: every needed node once, in topological order,
 // as a local `const double` (common subexpressions shared, dead nodes dropped), numbers printed
-// exactly ({:.17g}), no heap, noexcept. Output is deterministic: same input, same bytes.
+// exactly ({:.17g}; {:.9g}f and `float` throughout for Precision::float_), no heap, noexcept. Output is deterministic: same input, same bytes.
 // Outputs are written after every temporary is computed, so an output may alias an input.
 #include <string>
 #include <vector>
@@ -9,6 +9,7 @@
 #include "ad/sparsity.hpp"
 #include "expr/graph.hpp"
 #include "expr/matrix.hpp"
+#include "ocp/problem.hpp"
 
 namespace ocpgen::emit {
 
@@ -35,6 +36,7 @@ struct CppFunction {
   std::string comment;            // one line above the definition
   std::string qualifiers = "static";  // e.g. "static" inside a struct, "inline" at namespace scope
   std::string indent = "";        // prefix of every emitted line
+  ocp::Precision precision = ocp::Precision::double_;  // the scalar of every argument and local
 };
 
 // The whole definition: `<qualifiers> void name(const double* a, ..., double* out, ...) noexcept {...}`.
@@ -48,8 +50,13 @@ std::string emit_declaration(const CppFunction& function);
 std::string emit_sparsity(const std::string& name, const ad::Sparsity& pattern, const std::string& indent = "");
 
 // A double as an exact C++ literal: {:.17g}, always a floating literal ("1.0", "1e-20"), negative
-// numbers parenthesised, inf / nan through std::numeric_limits.
-std::string cpp_number(double value);
+// numbers parenthesised, inf / nan through std::numeric_limits. For Precision::float_ the value
+// rounded to float, {:.9g} with the suffix f ("0.100000001f"): exact for a float, and no
+// promotion to double where it meets a float.
+std::string cpp_number(double value, ocp::Precision precision = ocp::Precision::double_);
+
+// "double" or "float".
+const char* cpp_scalar(ocp::Precision precision);
 
 // A C++ identifier from a model symbol: "x_ref[3]" -> "x_ref_3".
 std::string cpp_identifier(const std::string& name);

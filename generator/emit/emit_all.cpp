@@ -11,7 +11,10 @@ std::vector<GeneratedFile> emit_all(const ocp::Problem& problem) {
   std::vector<GeneratedFile> files = emit_model(problem);
   for (GeneratedFile& f : emit_solver(problem)) files.push_back(std::move(f));
   for (GeneratedFile& f : emit_c_api(problem)) files.push_back(std::move(f));
-  for (GeneratedFile& f : emit_reference(problem)) files.push_back(std::move(f));
+  // The Ipopt reference program is double only: a float solver is checked against the double
+  // model's reference (docs/precision.md).
+  if (problem.precision == ocp::Precision::double_)
+    for (GeneratedFile& f : emit_reference(problem)) files.push_back(std::move(f));
   return files;
 }
 

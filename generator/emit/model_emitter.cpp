@@ -100,7 +100,7 @@ class FunctionBuilder {
 
   // The declaration inside struct Model and the definition at namespace scope (Model::name).
   ModelFunction emit(std::string name, std::string comment, std::vector<CppInput> in, std::vector<CppOutput> out) const {
-    CppFunction f{name, std::move(in), std::move(out), std::move(comment), "static", "  "};
+    CppFunction f{name, std::move(in), std::move(out), std::move(comment), "static", "  ", p_.precision};
     ModelFunction m;
     m.declaration = emit_declaration(f);
     f.name = "Model::" + name;
@@ -175,7 +175,7 @@ std::string ints(const std::vector<int>& v) {
 // The product rows of ode_forward: row r of dS^T = sum over the nonzeros fx(r, c) of fx(r, c) times
 // row c of S^T, one loop over the nx+nu contiguous columns per row (vectorisable, the sum kept in
 // registers). A constant nonzero is written as its literal, so the compiler folds products by 1.
-std::string emit_forward_rows(const ad::SparseMatrix& Jx, const std::string& indent) {
+std::string emit_forward_rows(const ad::SparseMatrix& Jx, ocp::Precision precision, const std::string& indent) {
   std::string out;
   for (int r = 0; r < Jx.pattern.rows; ++r) {
     std::vector<std::string> terms;
@@ -183,12 +183,12 @@ std::string emit_forward_rows(const ad::SparseMatrix& Jx, const std::string& ind
       const int k = Jx.pattern.find(r, c);
       if (k < 0) continue;
       const Expr v = Jx.values[static_cast<std::size_t>(k)];
-      const std::string factor = v.is_constant() ? cpp_number(v.constant_value()) : fmt::format("jx[{}]", k);
+      const std::string factor = v.is_constant() ? cpp_number(v.constant_value(), precision) : fmt::format("jx[{}]", k);
       terms.push_back(fmt::format("{} * St[{} * nw + j]", factor, c));
     }
     std::string sum;
     for (std::size_t t = 0; t < terms.size(); ++t) sum += (t ? " + " : "") + terms[t];
-    out += fmt::format("{0}for (int j = 0; j < nw; ++j) dSt[{1} * nw + j] = {2};\n", indent, r, terms.empty() ? "0.0" : sum);
+    out += fmt::format("{0}for (int j = 0; j < nw; ++j) dSt[{1} * nw + j] = {2};\n", indent, r, terms.empty() ? cpp_number(0.0, precision) : sum);
   }
   return out;
 }
@@ -294,7 +294,7 @@ TemplateData header_data(const ocp::Problem& problem, const ModelFunctions& f, c
   const auto size = [](const auto& v) { return std::to_string(v.size()); };
   std::vector<std::string> defaults;
   for (const ocp::Parameter& par : problem.parameters)
-    for (double v : par.default_value) defaults.push_back(cpp_number(v));
+    for (double v : par.default_value) defaults.push_back(cpp_number(v, problem.precision));
   if (defaults.size() != problem.p.size()) throw std::invalid_argument("emit_model: default parameter values do not match np");
   const expr::OperationCount f_ops = expr::count_operations(problem.ode);
   TemplateData data;
@@ -306,7 +306,8 @@ TemplateData header_data(const ocp::Problem& problem, const ModelFunctions& f, c
                                 {"N", std::to_string(problem.discretization.N)}, {"ny", size(problem.stage_cost.residual)},
                                 {"nyN", size(problem.terminal_cost.residual)}, {"nh", size(sc.h)}, {"nhN", size(tc.h)},
                                 {"nbx", size(bs.idxbx)}, {"nbu", size(bs.idxbu)}, {"nsh", size(idxsh)}, {"nshN", size(idxshN)}}));
-  data.set("dt", cpp_number(problem.discretization.dt()));
+  data.set("dt", cpp_number(problem.discretization.dt(), problem.precision));
+  data.set("scalar", cpp_scalar(problem.precision));
   data.set("integrator", integrator_name(problem.discretization.integrator));
   data.set("integrator_stages", std::to_string(problem.discretization.stages));
   data.set("integrator_steps", std::to_string(problem.discretization.steps));
@@ -339,7 +340,8 @@ std::vector<GeneratedFile> emit_model(const ocp::Problem& problem) {
   TemplateData solver;
   solver.set("name", problem.name);
   solver.set("functions", texts(f.solver, &ModelFunction::definition));
-  solver.set("forward_rows", emit_forward_rows(Jx, "  "));
+  solver.set("scalar", cpp_scalar(problem.precision));
+  solver.set("forward_rows", emit_forward_rows(Jx, problem.precision, "  "));
   TemplateData host;
   host.set("name", problem.name);
   host.set("firmware_macro", firmware_macro(problem.name));

@@ -1,5 +1,6 @@
 #include "emit/model_types.hpp"
 
+#include "emit/cpp_function.hpp"
 #include "emit/names.hpp"
 
 #include <fmt/format.h>
@@ -67,7 +68,8 @@ TemplateData parameter_members(const ocp::Problem& problem) {
     const bool scalar = par.size() == 1;
     TemplateData d;
     d.set("name", par.name);
-    d.set("type", scalar ? std::string("double") : fmt::format("std::array<double, {}>", par.size()));
+    const std::string real = cpp_scalar(problem.precision);
+    d.set("type", scalar ? real : fmt::format("std::array<{}, {}>", real, par.size()));
     d.set("offset", std::to_string(par.offset));
     d.set("size", std::to_string(par.size()));
     d.set("scalar", scalar);

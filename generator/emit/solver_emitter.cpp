@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "emit/cpp_function.hpp"
 #include "emit/names.hpp"
 #include "emit/template_renderer.hpp"
 
@@ -42,13 +43,13 @@ TemplateData symbol_data(const ocp::Symbol& s) {
   return d;
 }
 
-TemplateData parameter_data(const ocp::Parameter& p) {
+TemplateData parameter_data(const ocp::Parameter& p, const std::string& real) {
   refuse_reserved(p);
   TemplateData d = symbol_data(p);
   const bool scalar = p.size() == 1;
-  const std::string array = fmt::format("std::array<double, {}>", p.size());
-  d.set("value_type", scalar ? "double" : "const " + array + "&");
-  d.set("return_type", scalar ? "double" : array);
+  const std::string array = fmt::format("std::array<{}, {}>", real, p.size());
+  d.set("value_type", scalar ? real : "const " + array + "&");
+  d.set("return_type", scalar ? real : array);
   d.set("wrap", scalar ? "{value}" : "value");
   d.set("unwrap", scalar ? "[0]" : "");
   return d;
@@ -69,7 +70,9 @@ std::vector<GeneratedFile> emit_solver(const ocp::Problem& problem) {
   data.set("N", std::to_string(problem.discretization.N));
   data.set("states", list_of(problem.states, symbol_data));
   data.set("controls", list_of(problem.controls, symbol_data));
-  data.set("parameters", list_of(problem.parameters, parameter_data));
+  const std::string real = cpp_scalar(problem.precision);
+  data.set("scalar", real);
+  data.set("parameters", list_of(problem.parameters, [&](const ocp::Parameter& p) { return parameter_data(p, real); }));
   return {{problem.name + "_solver.hpp", render_template("solver.hpp", data)},
           {problem.name + "_solver.cpp", render_template("solver.cpp", data)},
           {problem.name + "_solver_feedback.cpp", render_template("solver_feedback.cpp", data)},

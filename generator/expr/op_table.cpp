@@ -68,13 +68,13 @@ const std::array<OpInfo, static_cast<std::size_t>(Op::count_)> table = {{
     {"max", 2, true, 1, [](double a, double b, double) { return std::fmax(a, b); }, max_partial,
      "std::fmax({0}, {1})"},
     {"lt", 2, false, 1, [](double a, double b, double) { return a < b ? 1.0 : 0.0; }, zero,
-     "({0} < {1} ? 1.0 : 0.0)"},
+     "({0} < {1} ? {3} : {4})"},
     {"le", 2, false, 1, [](double a, double b, double) { return a <= b ? 1.0 : 0.0; }, zero,
-     "({0} <= {1} ? 1.0 : 0.0)"},
+     "({0} <= {1} ? {3} : {4})"},
     {"eq", 2, true, 1, [](double a, double b, double) { return a == b ? 1.0 : 0.0; }, zero,
-     "({0} == {1} ? 1.0 : 0.0)"},
+     "({0} == {1} ? {3} : {4})"},
     {"select", 3, false, 1, [](double c, double a, double b) { return c != 0.0 ? a : b; }, select_partial,
-     "({0} != 0.0 ? {1} : {2})"},
+     "({0} != {4} ? {1} : {2})"},
 }};
 
 constexpr BuiltinInfo entrywise(const char* name, int arguments, Expr (*entry)(const Expr*), bool refuses_zero = false) {

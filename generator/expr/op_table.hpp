@@ -21,8 +21,9 @@ struct OpInfo {
   // d op(a,b,c) / d args[i], given the operands and the result node r. A literal 0 means
   // "structurally zero": AD then skips that operand.
   Expr (*partial)(const Expr* args, const Expr& r, int i);
-  // fmt format string over the operands' spellings {0}, {1}, {2}; every spelling is parenthesised
-  // or a function call, so it can be substituted anywhere.
+  // fmt format string over the operands' spellings {0}, {1}, {2} and the scalar's literals one {3}
+  // and zero {4}; every spelling is parenthesised or a function call, so it can be substituted
+  // anywhere.
   const char* cpp;
 };
 

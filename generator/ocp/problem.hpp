@@ -60,6 +60,10 @@ struct Bound {
 
 enum class Integrator { explicit_rk4, radau_iia, gauss_legendre };
 
+// The one floating-point type of the generated code and of the runtime it instantiates
+// (`ocpgen generate --precision`); the generator itself computes in double.
+enum class Precision { double_, float_ };
+
 struct Discretization {
   int N = 20;
   double horizon = 10.0;
@@ -81,6 +85,7 @@ struct Problem {
   ConstraintRows stage_constraints, terminal_constraints;
   std::vector<Bound> state_bounds, control_bounds;
   Discretization discretization;
+  Precision precision = Precision::double_;
   // Named intermediate expressions (the model's lets), for `ocpgen eval --print` and debugging.
   std::vector<std::pair<std::string, std::vector<expr::Expr>>> named;
 };

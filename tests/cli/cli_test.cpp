@@ -254,6 +254,23 @@ TEST_F(Cli, GenerateReplacesItsEarlierOutputByteIdentical) {
   EXPECT_EQ(contents(out), first);
 }
 
+// --precision float: the model's scalar is float, no file mentions double, the Ipopt reference
+// (double only) is not written; the same model gives the same bytes twice; other values are usage
+// errors.
+TEST_F(Cli, GeneratePrecisionFloatWritesAFloatSolver) {
+  fs::path model = good();
+  fs::path out = dir_ / "float";
+  ASSERT_EQ(run("generate " + model.string() + " -o " + out.string() + " --precision float").status, 0);
+  const std::map<std::string, std::string> files = contents(out);
+  ASSERT_TRUE(files.count("good_model.hpp"));
+  EXPECT_NE(files.at("good_model.hpp").find("using Scalar = float;"), std::string::npos);
+  EXPECT_FALSE(files.count("good_reference.cpp"));
+  for (const auto& [name, text] : files) EXPECT_EQ(text.find("double"), std::string::npos) << name;
+  ASSERT_EQ(run("generate " + model.string() + " -o " + out.string() + " --precision float").status, 0);
+  EXPECT_EQ(contents(out), files);
+  EXPECT_EQ(run("generate " + model.string() + " -o " + (dir_ / "half").string() + " --precision half").status, 2);
+}
+
 TEST_F(Cli, GenerateRefusesAFolderHoldingOtherFiles) {
   fs::path model = good();
   fs::path out = dir_ / "src";

@@ -27,6 +27,23 @@ TEST(CppNumber, PrintsEveryDoubleExactlyAsAFloatingLiteral) {
   }
 }
 
+// Float: the value rounded to float, nine significant digits (exact for every float) and the
+// suffix f, so a constant never widens a float expression to double.
+TEST(CppNumber, PrintsEveryFloatExactlyWithTheSuffixF) {
+  constexpr auto single = ocp::Precision::float_;
+  EXPECT_EQ(cpp_number(2.0, single), "2.0f");
+  EXPECT_EQ(cpp_number(0.1, single), "0.100000001f");
+  EXPECT_EQ(cpp_number(1e-20, single), "9.99999968e-21f");
+  EXPECT_EQ(cpp_number(-1.5, single), "(-1.5f)");
+  EXPECT_EQ(cpp_number(1e39, single), "std::numeric_limits<float>::infinity()");  // beyond float's range
+  EXPECT_EQ(cpp_number(-std::numeric_limits<double>::infinity(), single), "(-std::numeric_limits<float>::infinity())");
+  for (double v : {0.1, 1.0 / 3.0, 6.02214076e23, 1.4e-45}) {
+    std::string s = cpp_number(v, single);
+    s.pop_back();  // the suffix
+    EXPECT_EQ(std::strtof(s.c_str(), nullptr), static_cast<float>(v)) << s;
+  }
+}
+
 TEST(CppIdentifier, SanitisesModelSymbols) {
   EXPECT_EQ(cpp_identifier("x_ref[3]"), "x_ref_3");
   EXPECT_EQ(cpp_identifier("obstacle_center[0,2]"), "obstacle_center_0_2");
@@ -54,6 +71,23 @@ TEST(EmitFunction, SharesSubexpressionsDropsDeadNodesAndNamesTemporaries) {
   EXPECT_NE(text.find("out[2] = x[0];"), std::string::npos) << text;
   // sin appears once: the subexpression is shared, not repeated.
   EXPECT_EQ(text.find("std::sin"), text.rfind("std::sin"));
+}
+
+// Every argument and local is a float, every literal a float literal, comparisons' results too.
+TEST(EmitFunction, FloatPrecisionSpellsEveryScalarAsFloat) {
+  Graph g;
+  CppFunction f = small(g);
+  const Expr x = g.variable("x0");
+  f.outputs[0].entries.push_back(lt(x, 0.5));
+  f.precision = ocp::Precision::float_;
+  const std::string text = emit_function(f);
+  EXPECT_NE(text.find("inline void small(const float* x, [[maybe_unused]] const float* unused, float* out) noexcept {"),
+            std::string::npos) << text;
+  EXPECT_NE(text.find("const float t_lift = std::sin("), std::string::npos) << text;
+  EXPECT_NE(text.find("out[1] = 0.25f;"), std::string::npos) << text;
+  EXPECT_NE(text.find("< 0.5f ? 1.0f : 0.0f)"), std::string::npos) << text;
+  EXPECT_EQ(text.find("double"), std::string::npos) << text;
+  EXPECT_EQ(emit_declaration(f).find("double"), std::string::npos);
 }
 
 TEST(EmitFunction, IsDeterministic) {

@@ -33,12 +33,22 @@ get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 list(GET eigen_include 0 eigen_include)
 # No compiler launcher here: the stack check reads the compiler's -fcallgraph-info files, which
 # ccache does not restore on a cache hit.
+# The float aircraft that tests/generated generates at build time (PRECISION float) is the float
+# image's solver.
+set(float_args "")
+if(TARGET aircraft_float_solver)
+  set(float_args -DOCPGEN_AIRCRAFT_FLOAT_DIR=${PROJECT_BINARY_DIR}/tests/generated/aircraft_float_solver)
+  list(APPEND cartpole_depends aircraft_float_solver)
+  if(NOT cartpole_depends MATCHES "^DEPENDS")
+    list(PREPEND cartpole_depends DEPENDS)
+  endif()
+endif()
 ExternalProject_Add(ocpgen_firmware_image
   SOURCE_DIR ${PROJECT_SOURCE_DIR}/firmware
   BINARY_DIR ${image_dir}
   CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/firmware/arm-none-eabi.cmake
              -DCMAKE_BUILD_TYPE=Release -DEIGEN3_INCLUDE_DIR=${eigen_include}
-             -DOCPGEN_GENERATED_DIR=${OCPGEN_GENERATED_DIR} ${cartpole_args}
+             -DOCPGEN_GENERATED_DIR=${OCPGEN_GENERATED_DIR} ${cartpole_args} ${float_args}
   ${cartpole_depends}
   BUILD_ALWAYS ON
   INSTALL_COMMAND "")
@@ -63,6 +73,30 @@ add_test(NAME firmware_default_path_stack_within_8k
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/worst_stack.py
           --limit 8192 ${objects})
 set_tests_properties(firmware_qemu_controls_match_host PROPERTIES TIMEOUT 300)
+
+# The float image (single-precision FPU) against the host's float build of the same steps, to
+# float's tolerance; the same link-time and stack checks as the double image.
+if(TARGET aircraft_float_solver)
+  set(float_image ${image_dir}/aircraft_float_steps.elf)
+  add_executable(firmware_host_float_steps host_steps.cpp)
+  target_include_directories(firmware_host_float_steps PRIVATE ${PROJECT_SOURCE_DIR}/firmware)
+  target_compile_definitions(firmware_host_float_steps PRIVATE OCPGEN_STEPS_SOLVER=aircraft_f
+                                                               [[OCPGEN_STEPS_HEADER="aircraft_f_solver.hpp"]])
+  target_link_libraries(firmware_host_float_steps PRIVATE aircraft_float_solver)
+  target_compile_options(firmware_host_float_steps PRIVATE -fno-exceptions -fno-rtti)
+  ocpgen_warnings(firmware_host_float_steps)
+  add_test(NAME firmware_float_image_has_no_heap_exceptions_or_rtti
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/image_symbols.py
+            --nm ${OCPGEN_ARM_NM} --readelf ${OCPGEN_ARM_READELF} --objects ${image_dir}/CMakeFiles ${float_image})
+  add_test(NAME firmware_qemu_float_controls_match_host_float
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_with_qemu.py
+            --qemu ${OCPGEN_QEMU_ARM} --image ${float_image} --host $<TARGET_FILE:firmware_host_float_steps>
+            --size ${OCPGEN_ARM_SIZE} --tolerance 1e-3)
+  add_test(NAME firmware_float_default_path_stack_within_8k
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/worst_stack.py
+            --limit 8192 ${image_dir}/CMakeFiles/aircraft_float_steps.dir ${image_dir}/CMakeFiles/aircraft_f_firmware.dir)
+  set_tests_properties(firmware_qemu_float_controls_match_host_float PROPERTIES TIMEOUT 300)
+endif()
 
 # The aircraft and the cart-pole in one image through their C interfaces (firmware/two_solvers_main.c),
 # against the same C program on the host.

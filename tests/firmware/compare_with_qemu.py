@@ -8,13 +8,17 @@ code on IEEE doubles; they differ in the libm (newlib's sqrt against glibc's is 
 and in how the compiler orders sums (the host's SSE2 kernels against the Cortex-M7's scalar code),
 so each QP is solved to its tolerance (1e-8 in the residuals) along slightly different iterates.
 1e-6 is 100x that tolerance, scaled by the size of the control (deg/s and thrust fractions
-of order 1..10); measured differences are printed.
+of order 1..10); measured differences are printed. A float build (--tolerance 1e-3) rounds every
+operation to 24 bits: its QPs stop at 1e-4 (qp::IpmOptions::defaults<float>) along iterates that
+the two compilers' orderings move by float's rounding, so its tolerance is 10x that stopping
+tolerance (docs/precision.md).
 
 Under `-icount shift=0` QEMU's virtual clock advances 1 ns per instruction: the image's APB timer
 (25 MHz) then counts one tick per 40 instructions, which its calibration line checks on this QEMU
 (in an image that prints ticks).
 
 usage: compare_with_qemu.py --qemu QEMU --image ELF --host HOST_EXE [--size arm-none-eabi-size]
+                           [--tolerance T]
 """
 import argparse
 import re
@@ -54,6 +58,7 @@ def main():
     ap.add_argument("--image", required=True)
     ap.add_argument("--host", required=True)
     ap.add_argument("--size")
+    ap.add_argument("--tolerance", type=float, default=TOLERANCE)
     a = ap.parse_args()
     if a.size:
         print(subprocess.run([a.size, a.image], capture_output=True, text=True).stdout, end="")
@@ -75,7 +80,7 @@ def main():
         hp, hf, hit, hu, _ = reference[k]
         diff = max(abs(t - h) / max(1.0, abs(h)) for t, h in zip(tu, hu))
         worst = max(worst, diff)
-        same = (tp, tf) == (hp, hf) and diff <= TOLERANCE
+        same = (tp, tf) == (hp, hf) and diff <= a.tolerance
         ok = ok and same
         line = f"step {k}: statuses {tp}/{tf} (host {hp}/{hf}), "
         if tit is not None:
@@ -85,7 +90,7 @@ def main():
             line += (f"; instructions: preparation {ticks[0] * INSTRUCTIONS_PER_TICK / 1e6:.2f} M, "
                      f"feedback {ticks[1] * INSTRUCTIONS_PER_TICK / 1e6:.2f} M")
         print(line + ("" if same else "  MISMATCH"))
-    print(f"largest scaled u0 difference {worst:.3g} (tolerance {TOLERANCE:g}); "
+    print(f"largest scaled u0 difference {worst:.3g} (tolerance {a.tolerance:g}); "
           f"QEMU exit {rc}, host exit {host.returncode}")
     return 0 if ok else 1
 

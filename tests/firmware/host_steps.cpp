@@ -11,7 +11,7 @@
 #include "aircraft_steps_case.hpp"
 
 int main() {
-  auto solver = std::make_unique<aircraft::Solver>();
+  auto solver = std::make_unique<steps_solver::Solver>();
   bool all_succeeded = true;
   auto out = [&](const firmware::StepResult& r) {
     all_succeeded = all_succeeded && r.preparation == ocpgen::Status::success &&

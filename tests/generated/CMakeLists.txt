@@ -54,3 +54,15 @@ if(TARGET aircraft_solver AND TARGET sim_plant)
   ocpgen_add_test(generated_fault_matrix_test SOURCES fault_matrix_test.cpp fault_cases.cpp
                   LIBS aircraft_solver sim_plant)
 endif()
+
+# The aircraft in float (PRECISION float), generated at build time: the generated code and the
+# runtime it instantiates compiled warning-clean with -Wdouble-promotion (no silent double
+# arithmetic), flown through the U-turn beside the double build (docs/precision.md).
+if(TARGET ocpgen AND TARGET aircraft_solver AND TARGET sim_escape)
+  ocpgen_add_solver(aircraft_float_solver MODEL ${PROJECT_SOURCE_DIR}/models/aircraft.ocp NAME aircraft_f
+                    PRECISION float PROFILE firmware)
+  ocpgen_warnings(aircraft_float_solver)
+  target_compile_options(aircraft_float_solver PRIVATE -Wdouble-promotion)
+  ocpgen_add_test(generated_float_uturn_test SOURCES float_uturn_test.cpp
+                  LIBS aircraft_solver aircraft_float_solver sim_escape)
+endif()

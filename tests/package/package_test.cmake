@@ -54,9 +54,9 @@ if(unchanged MATCHES "ocpgen: generating")
 endif()
 
 run(COMMAND ${CMAKE_COMMAND} -S ${consumer} -B ${WORK_DIR}/float -DCMAKE_PREFIX_PATH=${prefix}
-            -DCONSUMER_PRECISION=float EXPECT_FAILURE OUTPUT refused)
-if(NOT refused MATCHES "PRECISION float is not supported")
-  message(FATAL_ERROR "PRECISION float was not refused clearly:\n${refused}")
+            -DCONSUMER_PRECISION=half EXPECT_FAILURE OUTPUT refused)
+if(NOT refused MATCHES "PRECISION must be double or float, not 'half'")
+  message(FATAL_ERROR "PRECISION half was not refused clearly:\n${refused}")
 endif()
 
 run(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/package/parent -B ${WORK_DIR}/parent

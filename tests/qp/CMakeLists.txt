@@ -9,3 +9,7 @@ ocpgen_add_test(qp_no_allocation_test SOURCES no_allocation_test.cpp
 ocpgen_add_test(qp_infeasibility_test SOURCES infeasibility_test.cpp LIBS ocpgen::runtime)
 ocpgen_add_test(qp_residual_test SOURCES ocp_qp_residual_test.cpp LIBS ocpgen::runtime)
 ocpgen_add_test(qp_packed_symmetric_test SOURCES packed_symmetric_test.cpp LIBS ocpgen::runtime)
+# The float instantiation of the QP solver on the aircraft dumps, against double; -Wdouble-promotion
+# proves no float operand is widened to double on the way (docs/precision.md).
+ocpgen_add_test(qp_float_precision_test SOURCES float_precision_test.cpp LIBS ocpgen::runtime)
+target_compile_options(qp_float_precision_test PRIVATE -Wdouble-promotion)

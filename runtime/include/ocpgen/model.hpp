@@ -4,7 +4,8 @@
 // The generator emits one such type per model file; tests write small ones by hand.
 //
 // Conventions:
-// - All functions are static and noexcept, take raw pointers to fixed-size arrays and write every
+// - All functions are static and noexcept, take raw pointers to fixed-size arrays of the model's
+//   scalar (M::Scalar, double or float; a model without it is double: scalar_t<M>) and write every
 //   output element (dense outputs are column-major).
 // - `p` is the parameter vector ("online data") of one shooting node, size np; a global parameter is
 //   stored in every node's vector.
@@ -20,9 +21,26 @@ namespace ocpgen {
 
 enum class IntegratorKind : int { explicit_rk4 = 0, radau_iia = 1, gauss_legendre = 2 };
 
+namespace detail {
 template <class M>
-concept OcpModel = requires(const double* x, const double* u, const double* p, const double* S,
-                            double* out1, double* out2, double* out3, double* out4) {
+struct ScalarOf {
+  using type = double;
+};
+template <class M>
+  requires requires { typename M::Scalar; }
+struct ScalarOf<M> {
+  using type = typename M::Scalar;
+};
+}  // namespace detail
+
+// The one floating-point type of a model and of everything the runtime instantiates on it.
+template <class M>
+using scalar_t = typename detail::ScalarOf<M>::type;
+
+template <class M>
+concept OcpModel = requires(const scalar_t<M>* x, const scalar_t<M>* u, const scalar_t<M>* p, const scalar_t<M>* S,
+                            scalar_t<M>* out1, scalar_t<M>* out2, scalar_t<M>* out3, scalar_t<M>* out4) {
+  requires std::same_as<scalar_t<M>, double> || std::same_as<scalar_t<M>, float>;
   // sizes
   requires std::same_as<decltype(M::nx), const int>;
   requires std::same_as<decltype(M::nu), const int>;
@@ -37,14 +55,14 @@ concept OcpModel = requires(const double* x, const double* u, const double* p, c
   requires std::same_as<decltype(M::nsh), const int>;   // soft stage rows
   requires std::same_as<decltype(M::nshN), const int>;  // soft terminal rows
   // discretisation
-  requires std::same_as<decltype(M::dt), const double>;  // shooting interval length
+  requires std::same_as<decltype(M::dt), const scalar_t<M>>;  // shooting interval length
   requires std::same_as<decltype(M::integrator), const IntegratorKind>;
   requires std::same_as<decltype(M::integrator_stages), const int>;   // s (collocation) or 4 (RK4)
   requires std::same_as<decltype(M::integrator_steps), const int>;    // steps per interval
   requires std::same_as<decltype(M::newton_iterations), const int>;   // collocation only
   // index sets (constexpr std::array<int, n>)
   M::idxbx; M::idxbu; M::idxsh; M::idxshN;
-  M::default_parameters;  // constexpr std::array<double, np>
+  M::default_parameters;  // constexpr std::array<scalar_t<M>, np>
 
   // ODE right-hand side f(x,u,p)
   { M::ode(x, u, p, out1) } noexcept;
@@ -81,7 +99,8 @@ concept OcpModel = requires(const double* x, const double* u, const double* p, c
 // z = [x; u] at a stage ((nx+nu)^2) and z = x at the terminal node (nx^2), dense, column-major,
 // both triangles. Used by the SQP's constraint curvature and the reference's exact Hessian.
 template <class M>
-concept HasSecondDerivatives = requires(const double* x, const double* u, const double* p, const double* c, double* H) {
+concept HasSecondDerivatives = requires(const scalar_t<M>* x, const scalar_t<M>* u, const scalar_t<M>* p,
+                                        const scalar_t<M>* c, scalar_t<M>* H) {
   { M::ode_hessian(x, u, p, c, H) } noexcept;
   { M::stage_residual_hessian(x, u, p, c, H) } noexcept;
   { M::stage_constraint_hessian(x, u, p, c, H) } noexcept;
@@ -93,7 +112,7 @@ concept HasSecondDerivatives = requires(const double* x, const double* u, const 
 // the same r, rN, h, hN as the full functions, without the Jacobians, for evaluations that do not
 // linearise (a line search's trial points).
 template <class M>
-concept HasValueFunctions = requires(const double* x, const double* u, const double* p, double* out) {
+concept HasValueFunctions = requires(const scalar_t<M>* x, const scalar_t<M>* u, const scalar_t<M>* p, scalar_t<M>* out) {
   { M::stage_residual_value(x, u, p, out) } noexcept;
   { M::terminal_residual_value(x, p, out) } noexcept;
   { M::stage_constraint_value(x, u, p, out) } noexcept;

@@ -8,11 +8,13 @@ namespace ocpgen {
 
 template <int offset, int size>
 struct ParameterBlock {
-  using Value = std::array<double, size>;
+  // In the solver's scalar (Solver::Scalar).
+  template <class Solver>
+  using Value = std::array<typename Solver::Scalar, size>;
 
   // Writes the block of node k (0..N); false, and nothing written, for a node out of range.
   template <class Solver>
-  static bool set(Solver& solver, int k, const Value& value) noexcept {
+  static bool set(Solver& solver, int k, const Value<Solver>& value) noexcept {
     if (k < 0 || k > Solver::N) return false;
     auto& p = solver.parameters(k);
     for (int i = 0; i < size; ++i) p[offset + i] = value[i];
@@ -20,15 +22,15 @@ struct ParameterBlock {
   }
 
   template <class Solver>
-  static void set_all(Solver& solver, const Value& value) noexcept {
+  static void set_all(Solver& solver, const Value<Solver>& value) noexcept {
     for (int k = 0; k <= Solver::N; ++k) set(solver, k, value);
   }
 
   // The block of node k, clamped into 0..N.
   template <class Solver>
-  static Value get(const Solver& solver, int k) noexcept {
+  static Value<Solver> get(const Solver& solver, int k) noexcept {
     const auto& p = solver.parameters(k < 0 ? 0 : (k > Solver::N ? Solver::N : k));
-    Value value{};
+    Value<Solver> value{};
     for (int i = 0; i < size; ++i) value[i] = p[offset + i];
     return value;
   }

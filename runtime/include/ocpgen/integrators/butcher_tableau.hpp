@@ -9,12 +9,24 @@
 
 namespace ocpgen {
 
-template <int s>
+template <int s, class Scalar = double>
 struct ButcherTableau {
-  std::array<std::array<double, s>, s> A;
-  std::array<double, s> b;
-  std::array<double, s> c;
+  std::array<std::array<Scalar, s>, s> A;
+  std::array<Scalar, s> b;
+  std::array<Scalar, s> c;
 };
+
+// The coefficients (given in double) rounded to the integrator's scalar.
+template <class Scalar, int s>
+constexpr ButcherTableau<s, Scalar> tableau_in(const ButcherTableau<s>& t) noexcept {
+  ButcherTableau<s, Scalar> out{};
+  for (int i = 0; i < s; ++i) {
+    for (int j = 0; j < s; ++j) out.A[i][j] = static_cast<Scalar>(t.A[i][j]);
+    out.b[i] = static_cast<Scalar>(t.b[i]);
+    out.c[i] = static_cast<Scalar>(t.c[i]);
+  }
+  return out;
+}
 
 namespace tableau_detail {
 // Square roots written out (std::sqrt is not constexpr in C++20).

@@ -24,6 +24,7 @@
 // contiguous entries (docs/integrators.md, "Where the time goes").
 #include <algorithm>
 #include <array>
+#include <type_traits>
 #include <cmath>
 
 #include "ocpgen/linalg/all_finite.hpp"
@@ -39,32 +40,33 @@ namespace ocpgen {
 template <OcpModel M, IntegratorKind kind, int s>
 class Collocation {
  public:
+  using Scalar = scalar_t<M>;
   static constexpr int nx = M::nx;
   static constexpr int nu = M::nu;
   static constexpr int nw = nx + nu;
   static constexpr int nK = s * nx;  // unknowns per step
   static constexpr int steps = M::integrator_steps;
-  static constexpr ButcherTableau<s> tableau = CollocationTableau<kind, s>::value;
+  static constexpr ButcherTableau<s, Scalar> tableau = tableau_in<Scalar>(CollocationTableau<kind, s>::value);
   static_assert(M::newton_iterations >= 1, "collocation needs at least one Newton iteration");
 
   // The stage derivatives of every step of the last successful call on one shooting interval
   // (step by step, stage by stage: K[(step * s + i) * nx + r]).
   struct WarmStart {
-    std::array<double, steps * nK> K{};
+    std::array<Scalar, steps * nK> K{};
     bool valid = false;
     void reset() noexcept { valid = false; }
   };
 
-  Status integrate(const double* x, const double* u, const double* p, double* x_next, double* Sx,
-                   double* Su) noexcept {
+  Status integrate(const Scalar* x, const Scalar* u, const Scalar* p, Scalar* x_next, Scalar* Sx,
+                   Scalar* Su) noexcept {
     return integrate(warm_, x, u, p, x_next, Sx, Su);
   }
 
   // Sx (nx x nx) and Su (nx x nu) are column-major; pass nullptr for both to skip sensitivities.
   // On a non-finite result, or a Newton iteration that does not converge, the status is
   // numerical_failure and the warm start is dropped, so one bad call does not poison the next.
-  Status integrate(WarmStart& warm, const double* x, const double* u, const double* p,
-                   double* x_next, double* Sx, double* Su) noexcept {
+  Status integrate(WarmStart& warm, const Scalar* x, const Scalar* u, const Scalar* p,
+                   Scalar* x_next, Scalar* Sx, Scalar* Su) noexcept {
     const bool sens = Sx != nullptr && Su != nullptr;
     for (int i = 0; i < nx; ++i) xk_[i] = x[i];
     if (sens) {  // S = [I 0]
@@ -74,7 +76,7 @@ class Collocation {
     bool converged = true;
     newton_count_ = 0;
     for (int step = 0; step < steps; ++step) {
-      double* K = warm.K.data() + step * nK;
+      Scalar* K = warm.K.data() + step * nK;
       // Cold start from K = 0 (every stage point at x_k): the first simplified-Newton step is then
       // one linearly implicit step, which damps the stiff modes. K_i = f(x_k) puts the stages many
       // roll time constants away and the iteration diverges (docs/integrators.md). The later
@@ -116,11 +118,12 @@ class Collocation {
 
   // The Newton iteration stops when the predicted distance to the solution, in the largest stage
   // derivative, is below newton_tolerance * (1 + max |K|); it fails after max_newton_iterations.
-  static constexpr double newton_tolerance = 1e-10;
+  // In float 1e-5: the same distance above its rounding (about 100 units) as 1e-10 above double's.
+  static constexpr Scalar newton_tolerance = std::is_same_v<Scalar, float> ? Scalar(1e-5) : Scalar(1e-10);
   static constexpr int max_newton_iterations = M::newton_iterations + 10;
 
  private:
-  static constexpr double h = M::dt / steps;
+  static constexpr Scalar h = M::dt / steps;
   // unknown_[i * nx + r]: the row of the LU that holds stage i of state r.
   static constexpr std::array<int, nK> unknown_ = collocation_unknown_order<M, s>();
 
@@ -160,15 +163,15 @@ class Collocation {
   // stages contracts at 0.1 to 0.5 on the aircraft, and such a test rejects iterates that are
   // already within 1e-8 of the solution (docs/integrators.md, "History dependence"). A slow rate
   // (theta > 1/4) rebuilds the LU at the current stages once, after which convergence is fast.
-  bool solve_stages(double* K, const double* u, const double* p) noexcept {
-    double previous = 0.0;
+  bool solve_stages(Scalar* K, const Scalar* u, const Scalar* p) noexcept {
+    Scalar previous = 0.0;
     bool refreshed = false;
     for (int it = 0; it < max_newton_iterations; ++it) {
       residual(K, u, p);
       lu_.template solve_in_place<1>(dK_);
-      double step = 0.0, size = 0.0, sum = 0.0;  // the sum carries a NaN or Inf, max does not
+      Scalar step = 0.0, size = 0.0, sum = 0.0;  // the sum carries a NaN or Inf, max does not
       for (int j = 0; j < nK; ++j) {
-        const double d = dK_[unknown_[j]];
+        const Scalar d = dK_[unknown_[j]];
         K[j] -= d;
         step = std::max(step, std::abs(d));
         size = std::max(size, std::abs(K[j]));
@@ -176,14 +179,14 @@ class Collocation {
       }
       ++newton_count_;
       if (!std::isfinite(sum)) return false;
-      const double tolerance = newton_tolerance * (1.0 + size);
-      const double theta = it > 0 ? step / previous : 1.0;
+      const Scalar tolerance = newton_tolerance * (1 + size);
+      const Scalar theta = it > 0 ? step / previous : Scalar(1);
       previous = step;
       if (it + 1 < M::newton_iterations) continue;
-      const bool settled = theta < 1.0 && theta * step <= (1.0 - theta) * tolerance;
+      const bool settled = theta < 1 && theta * step <= (1 - theta) * tolerance;
       if (step <= tolerance || settled) return true;
-      if (it > 0 && theta > 0.25) {
-        if (refreshed && theta >= 1.0) return false;  // diverging with a fresh LU
+      if (it > 0 && theta > Scalar(0.25)) {
+        if (refreshed && theta >= 1) return false;  // diverging with a fresh LU
         if (!refreshed) {
           factorise_at(K, u, p);
           refreshed = true;
@@ -194,7 +197,7 @@ class Collocation {
   }
 
   // X_i = xk + h sum_l a_il k_l
-  void stage_point(const double* K, int i) noexcept {
+  void stage_point(const Scalar* K, int i) noexcept {
     Xi_ = xk_;
     for (int l = 0; l < s; ++l) {
       for (int r = 0; r < nx; ++r) Xi_[r] += (h * tableau.A[i][l]) * K[l * nx + r];
@@ -202,7 +205,7 @@ class Collocation {
   }
 
   // G(K) in the LU's unknown order, into dK_ (the Newton step is solved in place).
-  void residual(const double* K, const double* u, const double* p) noexcept {
+  void residual(const Scalar* K, const Scalar* u, const Scalar* p) noexcept {
     for (int i = 0; i < s; ++i) {
       stage_point(K, i);
       M::ode(Xi_.data(), u, p, f_.data());
@@ -211,21 +214,21 @@ class Collocation {
   }
 
   // Collocation matrix I - h [a_il fx(X_i)] at the stages K, and its LU; keeps fx, fu per stage.
-  void factorise_at(const double* K, const double* u, const double* p) noexcept {
+  void factorise_at(const Scalar* K, const Scalar* u, const Scalar* p) noexcept {
     lu_.clear();
-    std::array<double, nK * nK>& a = lu_.matrix();
+    std::array<Scalar, nK * nK>& a = lu_.matrix();
     for (int i = 0; i < s; ++i) {
       stage_point(K, i);
       StageJacobian<M>& J = jacobian_[i];
       J.evaluate(Xi_.data(), u, p, f_.data());
       for (int l = 0; l < s; ++l) {
-        const double coefficient = -h * tableau.A[i][l];
+        const Scalar coefficient = -h * tableau.A[i][l];
         for (int k = 0; k < J.x_count; ++k) {
           a[assembly_index(J, i, l, k)] = coefficient * J.x_value(k);
         }
       }
     }
-    for (int j = 0; j < nK; ++j) a[j + j * nK] += 1.0;
+    for (int j = 0; j < nK; ++j) a[j + j * nK] += 1;
     lu_.factorise();
   }
 
@@ -248,17 +251,17 @@ class Collocation {
   }
 
   // y += alpha x over one row of nw sensitivity columns
-  static void axpy(double alpha, const double* x, double* y) noexcept {
+  static void axpy(Scalar alpha, const Scalar* x, Scalar* y) noexcept {
     for (int j = 0; j < nw; ++j) y[j] += alpha * x[j];
   }
 
   WarmStart warm_;
   int newton_count_ = 0;
-  std::array<double, nx> xk_{}, Xi_{}, f_{};
-  std::array<double, nx * nw> S_{};   // [Sx Su], row-major
-  std::array<double, nK> dK_{};       // Newton residual, then step, in the LU's order
-  std::array<double, nK * nw> rhs_{};  // IFT right-hand sides, then dK/d(x0,u), row-major
-  FixedLu<nK> lu_;
+  std::array<Scalar, nx> xk_{}, Xi_{}, f_{};
+  std::array<Scalar, nx * nw> S_{};   // [Sx Su], row-major
+  std::array<Scalar, nK> dK_{};       // Newton residual, then step, in the LU's order
+  std::array<Scalar, nK * nw> rhs_{};  // IFT right-hand sides, then dK/d(x0,u), row-major
+  FixedLu<nK, Scalar> lu_;
   std::array<StageJacobian<M>, s> jacobian_{};
 };
 

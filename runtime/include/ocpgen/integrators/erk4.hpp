@@ -14,6 +14,7 @@ namespace ocpgen {
 template <OcpModel M>
 class Erk4 {
  public:
+  using Scalar = scalar_t<M>;
   static constexpr int nx = M::nx;
   static constexpr int nu = M::nu;
   static constexpr int nw = nx + nu;  // columns of S = [Sx Su]
@@ -24,26 +25,26 @@ class Erk4 {
     void reset() noexcept {}
   };
 
-  Status integrate(const double* x, const double* u, const double* p, double* x_next, double* Sx,
-                   double* Su) noexcept {
+  Status integrate(const Scalar* x, const Scalar* u, const Scalar* p, Scalar* x_next, Scalar* Sx,
+                   Scalar* Su) noexcept {
     WarmStart none;
     return integrate(none, x, u, p, x_next, Sx, Su);
   }
 
   // Sx (nx x nx) and Su (nx x nu) are column-major; pass nullptr for both to skip sensitivities.
-  Status integrate(WarmStart&, const double* x, const double* u, const double* p, double* x_next,
-                   double* Sx, double* Su) noexcept {
+  Status integrate(WarmStart&, const Scalar* x, const Scalar* u, const Scalar* p, Scalar* x_next,
+                   Scalar* Sx, Scalar* Su) noexcept {
     const bool sens = Sx != nullptr && Su != nullptr;
-    constexpr double h = M::dt / M::integrator_steps;
+    constexpr Scalar h = M::dt / M::integrator_steps;
     xk_ = array_from(x);
     if (sens) {
-      S_.fill(0.0);
-      for (int i = 0; i < nx; ++i) S_[i * nx + i] = 1.0;
+      S_.fill(Scalar(0));
+      for (int i = 0; i < nx; ++i) S_[i * nx + i] = Scalar(1);
     }
     for (int step = 0; step < M::integrator_steps; ++step) {
       // Stages 1..4: evaluation point = xk + c_i h k_{i-1}, weights 1/6, 1/3, 1/3, 1/6.
-      constexpr std::array<double, 4> c{0.0, 0.5, 0.5, 1.0};
-      constexpr std::array<double, 4> b{1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0};
+      constexpr std::array<Scalar, 4> c{0.0, 0.5, 0.5, 1.0};
+      constexpr std::array<Scalar, 4> b{Scalar(Scalar(1) / 6.0), Scalar(Scalar(1) / 3.0), Scalar(Scalar(1) / 3.0), Scalar(Scalar(1) / 6.0)};
       xsum_ = xk_;
       if (sens) Ssum_ = S_;
       for (int stage = 0; stage < 4; ++stage) {
@@ -74,14 +75,14 @@ class Erk4 {
   }
 
  private:
-  static std::array<double, nx> array_from(const double* v) noexcept {
-    std::array<double, nx> a{};
+  static std::array<Scalar, nx> array_from(const Scalar* v) noexcept {
+    std::array<Scalar, nx> a{};
     for (int i = 0; i < nx; ++i) a[i] = v[i];
     return a;
   }
 
-  std::array<double, nx> xk_{}, xs_{}, xsum_{}, k_{};
-  std::array<double, nx * nw> S_{}, Ss_{}, Ssum_{}, dS_{};
+  std::array<Scalar, nx> xk_{}, xs_{}, xsum_{}, k_{};
+  std::array<Scalar, nx * nw> S_{}, Ss_{}, Ssum_{}, dS_{};
 };
 
 }  // namespace ocpgen

@@ -29,16 +29,16 @@ namespace ocpgen {
 namespace integrator_detail {
 
 template <OcpModel M>
-using Block = Eigen::Matrix<double, M::nx + M::nu, M::nx + M::nu>;
+using Block = Eigen::Matrix<scalar_t<M>, M::nx + M::nu, M::nx + M::nu>;
 template <OcpModel M>
-using StateVec = Eigen::Matrix<double, M::nx, 1>;
+using StateVec = Eigen::Matrix<scalar_t<M>, M::nx, 1>;
 template <OcpModel M>
-using Sensitivity = Eigen::Matrix<double, M::nx, M::nx + M::nu>;
+using Sensitivity = Eigen::Matrix<scalar_t<M>, M::nx, M::nx + M::nu>;
 
 // One evaluation's term T' d2(a' f)/d(X,u)2 T.
 template <OcpModel M>
   requires HasSecondDerivatives<M>
-void add_stage_curvature(const double* X, const double* u, const double* p, const StateVec<M>& a,
+void add_stage_curvature(const scalar_t<M>* X, const scalar_t<M>* u, const scalar_t<M>* p, const StateVec<M>& a,
                          const Sensitivity<M>& dX, Block<M>& H) noexcept {
   constexpr int nx = M::nx, nu = M::nu;
   Block<M> f_zz, T = Block<M>::Zero();
@@ -50,21 +50,21 @@ void add_stage_curvature(const double* X, const double* u, const double* p, cons
 
 template <OcpModel M>
   requires HasSecondDerivatives<M>
-bool add_erk4_hessian(const double* x, const double* u, const double* p, const double* lambda, Block<M>& H) noexcept {
+bool add_erk4_hessian(const scalar_t<M>* x, const scalar_t<M>* u, const scalar_t<M>* p, const scalar_t<M>* lambda, Block<M>& H) noexcept {
   constexpr int nx = M::nx, nu = M::nu, steps = M::integrator_steps;
-  constexpr double h = M::dt / steps;
-  constexpr std::array<double, 4> c{0.0, 0.5, 0.5, 1.0};
-  constexpr std::array<double, 4> b{1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0};
+  constexpr scalar_t<M> h = M::dt / steps;
+  constexpr std::array<scalar_t<M>, 4> c{0.0, 0.5, 0.5, 1.0};
+  constexpr std::array<scalar_t<M>, 4> b{1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0};
   struct StagePoint {
     StateVec<M> X;
     Sensitivity<M> dX;
-    Eigen::Matrix<double, nx, nx> fx;
+    Eigen::Matrix<scalar_t<M>, nx, nx> fx;
   };
   std::array<StagePoint, 4 * steps> points;
   StateVec<M> xk = Eigen::Map<const StateVec<M>>(x), k = StateVec<M>::Zero(), f;
   Sensitivity<M> S = Sensitivity<M>::Zero(), dK = Sensitivity<M>::Zero();
   S.template leftCols<nx>().setIdentity();
-  Eigen::Matrix<double, nx, nu> fu;
+  Eigen::Matrix<scalar_t<M>, nx, nu> fu;
   for (int step = 0; step < steps; ++step) {  // erk4.hpp's stages, each point kept
     StateVec<M> x_sum = xk;
     Sensitivity<M> S_sum = S;
@@ -103,20 +103,20 @@ struct CollocationStep {
   static constexpr int nx = M::nx, s = M::integrator_stages, nK = s * nx;
   std::array<StateVec<M>, s> X;
   std::array<Sensitivity<M>, s> dX;  // dX_i/dz
-  std::array<Eigen::Matrix<double, nx, nx>, s> fx;
-  Eigen::PartialPivLU<Eigen::Matrix<double, nK, nK>> lu;  // of dG/dK
+  std::array<Eigen::Matrix<scalar_t<M>, nx, nx>, s> fx;
+  Eigen::PartialPivLU<Eigen::Matrix<scalar_t<M>, nK, nK>> lu;  // of dG/dK
 
   // Stage points, fx, dG/dK and the IFT sensitivities from the step's K, the start x_s and its
   // sensitivity S (both advanced to the step's end).
-  void forward(const double* K, const double* u, const double* p, StateVec<M>& xs, Sensitivity<M>& S) noexcept {
+  void forward(const scalar_t<M>* K, const scalar_t<M>* u, const scalar_t<M>* p, StateVec<M>& xs, Sensitivity<M>& S) noexcept {
     constexpr int nu = M::nu, nz = nx + nu;
-    constexpr double h = M::dt / M::integrator_steps;
+    constexpr scalar_t<M> h = M::dt / M::integrator_steps;
     constexpr auto tableau = Integrator<M>::tableau;
     const auto k_of = [&](int l) { return Eigen::Map<const StateVec<M>>(K + l * nx); };
-    Eigen::Matrix<double, nK, nK> dG = Eigen::Matrix<double, nK, nK>::Identity();
-    Eigen::Matrix<double, nK, nz> rhs;
+    Eigen::Matrix<scalar_t<M>, nK, nK> dG = Eigen::Matrix<scalar_t<M>, nK, nK>::Identity();
+    Eigen::Matrix<scalar_t<M>, nK, nz> rhs;
     StateVec<M> f;
-    Eigen::Matrix<double, nx, nu> fu;
+    Eigen::Matrix<scalar_t<M>, nx, nu> fu;
     for (int i = 0; i < s; ++i) {
       X[i] = xs;
       for (int l = 0; l < s; ++l) X[i] += (h * tableau.A[i][l]) * k_of(l);
@@ -126,7 +126,7 @@ struct CollocationStep {
       rhs.template block<nx, nu>(i * nx, nx) += fu;
     }
     lu.compute(dG);
-    const Eigen::Matrix<double, nK, nz> dK = lu.solve(rhs);
+    const Eigen::Matrix<scalar_t<M>, nK, nz> dK = lu.solve(rhs);
     for (int i = 0; i < s; ++i) {
       dX[i] = S;
       for (int l = 0; l < s; ++l) dX[i] += (h * tableau.A[i][l]) * dK.template middleRows<nx>(l * nx);
@@ -141,10 +141,10 @@ struct CollocationStep {
 // At the converged stage derivatives K (collocation.hpp's warm start of a settled call).
 template <OcpModel M>
   requires HasSecondDerivatives<M>
-bool add_collocation_hessian(const double* K, const double* x, const double* u, const double* p,
-                             const double* lambda, Block<M>& H) noexcept {
+bool add_collocation_hessian(const scalar_t<M>* K, const scalar_t<M>* x, const scalar_t<M>* u, const scalar_t<M>* p,
+                             const scalar_t<M>* lambda, Block<M>& H) noexcept {
   constexpr int nx = M::nx, s = M::integrator_stages, nK = s * nx, steps = M::integrator_steps;
-  constexpr double h = M::dt / steps;
+  constexpr scalar_t<M> h = M::dt / steps;
   constexpr auto tableau = Integrator<M>::tableau;
   std::array<CollocationStep<M>, steps> st;
   StateVec<M> xs = Eigen::Map<const StateVec<M>>(x);
@@ -153,9 +153,9 @@ bool add_collocation_hessian(const double* K, const double* x, const double* u, 
   for (int step = 0; step < steps; ++step) st[step].forward(K + step * nK, u, p, xs, S);
   StateVec<M> lambda_step = Eigen::Map<const StateVec<M>>(lambda);
   for (int step = steps - 1; step >= 0; --step) {
-    Eigen::Matrix<double, nK, 1> rhs;
+    Eigen::Matrix<scalar_t<M>, nK, 1> rhs;
     for (int i = 0; i < s; ++i) rhs.template segment<nx>(i * nx) = (h * tableau.b[i]) * lambda_step;
-    const Eigen::Matrix<double, nK, 1> nu_all = st[step].lu.transpose().solve(rhs);
+    const Eigen::Matrix<scalar_t<M>, nK, 1> nu_all = st[step].lu.transpose().solve(rhs);
     for (int i = 0; i < s; ++i) {
       const StateVec<M> nu_i = nu_all.template segment<nx>(i * nx);
       lambda_step += st[step].fx[i].transpose() * nu_i;
@@ -172,13 +172,13 @@ bool add_collocation_hessian(const double* K, const double* x, const double* u, 
 // column-major. False if the settling fails or a value is not finite.
 template <OcpModel M>
   requires HasSecondDerivatives<M>
-bool add_dynamics_hessian(Integrator<M>& integrator, typename Integrator<M>::WarmStart& warm, const double* x,
-                          const double* u, const double* p, const double* lambda,
+bool add_dynamics_hessian(Integrator<M>& integrator, typename Integrator<M>::WarmStart& warm, const scalar_t<M>* x,
+                          const scalar_t<M>* u, const scalar_t<M>* p, const scalar_t<M>* lambda,
                           integrator_detail::Block<M>& H) noexcept {
   if constexpr (M::integrator == IntegratorKind::explicit_rk4) {
     return integrator_detail::add_erk4_hessian<M>(x, u, p, lambda, H);
   } else {
-    std::array<double, M::nx> x_next{};
+    std::array<scalar_t<M>, M::nx> x_next{};
     if (integrate_settled<M>(integrator, warm, x, u, p, x_next.data()) != Status::success) return false;
     return integrator_detail::add_collocation_hessian<M>(warm.K.data(), x, u, p, lambda, H);
   }

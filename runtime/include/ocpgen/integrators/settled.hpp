@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 #include "ocpgen/integrators/integrator.hpp"
 #include "ocpgen/model.hpp"
@@ -17,18 +18,20 @@ namespace ocpgen {
 // A call that fails from its warm start drops it (collocation.hpp), so the settling is tried once
 // more from a cold start: a neighbouring point's warm start may not contract where a cold one does.
 template <OcpModel M>
-Status integrate_settled(Integrator<M>& integrator, typename Integrator<M>::WarmStart& warm, const double* x,
-                         const double* u, const double* p, double* x_next, int max_calls = 50) noexcept {
+Status integrate_settled(Integrator<M>& integrator, typename Integrator<M>::WarmStart& warm, const scalar_t<M>* x,
+                         const scalar_t<M>* u, const scalar_t<M>* p, scalar_t<M>* x_next, int max_calls = 50) noexcept {
+  using Scalar = scalar_t<M>;
   if constexpr (M::integrator == IntegratorKind::explicit_rk4) {
     return integrator.integrate(warm, x, u, p, x_next, nullptr, nullptr);
   } else {
-    constexpr double relative_change = 1e-13;
+    // 1e-13 in double, about 450 rounding units; in float the same share of its epsilon.
+    constexpr Scalar relative_change = std::is_same_v<Scalar, float> ? Scalar(5e-5) : Scalar(1e-13);
     const auto settle = [&]() noexcept {
-      std::array<double, M::nx> previous{};
+      std::array<Scalar, M::nx> previous{};
       for (int call = 0; call < max_calls; ++call) {
         const Status s = integrator.integrate(warm, x, u, p, x_next, nullptr, nullptr);
         if (s != Status::success) return s;
-        double change = 0.0, size = 1.0;
+        Scalar change = 0, size = 1;
         for (int i = 0; i < M::nx; ++i) {
           change = std::max(change, std::abs(x_next[i] - previous[i]));
           size = std::max(size, std::abs(x_next[i]));

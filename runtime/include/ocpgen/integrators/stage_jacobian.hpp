@@ -15,7 +15,7 @@ namespace ocpgen {
 
 template <class M>
 concept HasOdeJacobianPattern =
-    requires(const double* in, double* out) {
+    requires(const scalar_t<M>* in, scalar_t<M>* out) {
       M::ode_jacobian_x_col_start[0];
       M::ode_jacobian_x_row[0];
       M::ode_jacobian_u_col_start[0];
@@ -42,67 +42,69 @@ class StageJacobian;
 template <OcpModel M>
 class StageJacobian<M, true> {
  public:
+  using Scalar = scalar_t<M>;
   static constexpr int x_count = static_cast<int>(M::ode_jacobian_x_row.size());
   static constexpr int u_count = static_cast<int>(M::ode_jacobian_u_row.size());
 
   // f (nx) and the nonzeros of fx, fu at (x, u, p).
-  void evaluate(const double* x, const double* u, const double* p, double* f) noexcept {
+  void evaluate(const Scalar* x, const Scalar* u, const Scalar* p, Scalar* f) noexcept {
     M::ode_jacobian_nonzeros(x, u, p, f, x_value_.data(), u_value_.data());
   }
   int x_row(int k) const noexcept { return M::ode_jacobian_x_row[k]; }
   int x_col(int k) const noexcept { return x_col_[k]; }
-  double x_value(int k) const noexcept { return x_value_[k]; }
+  Scalar x_value(int k) const noexcept { return x_value_[k]; }
   int u_row(int k) const noexcept { return M::ode_jacobian_u_row[k]; }
   int u_col(int k) const noexcept { return u_col_[k]; }
-  double u_value(int k) const noexcept { return u_value_[k]; }
+  Scalar u_value(int k) const noexcept { return u_value_[k]; }
 
  private:
   static constexpr std::array<int, x_count> x_col_ =
       stage_jacobian_detail::columns_of<x_count>(M::ode_jacobian_x_col_start);
   static constexpr std::array<int, u_count> u_col_ =
       stage_jacobian_detail::columns_of<u_count>(M::ode_jacobian_u_col_start);
-  std::array<double, x_count> x_value_{};
-  std::array<double, u_count> u_value_{};
+  std::array<Scalar, x_count> x_value_{};
+  std::array<Scalar, u_count> u_value_{};
 };
 
 // Dense evaluation, nonzeros collected at run time (column by column).
 template <OcpModel M>
 class StageJacobian<M, false> {
  public:
-  void evaluate(const double* x, const double* u, const double* p, double* f) noexcept {
+  using Scalar = scalar_t<M>;
+  void evaluate(const Scalar* x, const Scalar* u, const Scalar* p, Scalar* f) noexcept {
     M::ode_jacobian(x, u, p, f, dense_x_.data(), dense_u_.data());
     x_count = collect(dense_x_.data(), M::nx, x_);
     u_count = collect(dense_u_.data(), M::nu, u_);
   }
   int x_row(int k) const noexcept { return x_[k].row; }
   int x_col(int k) const noexcept { return x_[k].col; }
-  double x_value(int k) const noexcept { return x_[k].value; }
+  Scalar x_value(int k) const noexcept { return x_[k].value; }
   int u_row(int k) const noexcept { return u_[k].row; }
   int u_col(int k) const noexcept { return u_[k].col; }
-  double u_value(int k) const noexcept { return u_[k].value; }
+  Scalar u_value(int k) const noexcept { return u_[k].value; }
 
   int x_count = 0, u_count = 0;
 
  private:
   struct Entry {
     int row = 0, col = 0;
-    double value = 0.0;
+    Scalar value = 0;
   };
 
   template <std::size_t n>
-  static int collect(const double* dense, int cols, std::array<Entry, n>& out) noexcept {
+  static int collect(const Scalar* dense, int cols, std::array<Entry, n>& out) noexcept {
     int count = 0;
     for (int c = 0; c < cols; ++c) {
       for (int r = 0; r < M::nx; ++r) {
-        const double v = dense[r + c * M::nx];
-        if (v != 0.0) out[static_cast<std::size_t>(count++)] = {r, c, v};  // NaN is kept
+        const Scalar v = dense[r + c * M::nx];
+        if (v != 0) out[static_cast<std::size_t>(count++)] = {r, c, v};  // NaN is kept
       }
     }
     return count;
   }
 
-  std::array<double, M::nx * M::nx> dense_x_{};
-  std::array<double, M::nx * M::nu> dense_u_{};
+  std::array<Scalar, M::nx * M::nx> dense_x_{};
+  std::array<Scalar, M::nx * M::nu> dense_u_{};
   std::array<Entry, M::nx * M::nx> x_{};
   std::array<Entry, M::nx * M::nu> u_{};
 };

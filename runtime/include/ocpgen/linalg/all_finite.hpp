@@ -11,11 +11,12 @@ namespace ocpgen::linalg {
 template <class Derived>
 bool all_finite(const Eigen::DenseBase<Derived>& v) noexcept {
   if constexpr (Derived::SizeAtCompileTime == 0) return true;
-  else return !Eigen::numext::isnan((v.derived().array() * 0.0).sum());
+  else return !Eigen::numext::isnan((v.derived().array() * typename Derived::Scalar(0)).sum());
 }
 
-inline bool all_finite(const double* v, int n) noexcept {
-  return all_finite(Eigen::Map<const Eigen::VectorXd>(v, n));
+template <class Scalar>
+bool all_finite(const Scalar* v, int n) noexcept {
+  return all_finite(Eigen::Map<const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>>(v, n));
 }
 
 // Bounds may be infinite but never NaN.

@@ -19,9 +19,9 @@ namespace ocpgen::linalg {
 // triangle is wanted: the tile of columns W J .. W J + W - 1 (W = kColBlock, or 4) starts at
 // the register block holding row W J (rows above it are not written).
 template <int rows, int depth, int cols, int lda, int ldb, int ldc, bool lower, bool b_transposed,
-          bool add, int ldc0 = ldc>
-inline void gemm(const double* __restrict a, const double* __restrict b, const double* c0,
-                 double* c) noexcept {
+          bool add, int ldc0 = ldc, class Scalar>
+inline void gemm(const Scalar* __restrict a, const Scalar* __restrict b, const Scalar* c0,
+                 Scalar* c) noexcept {
   static_assert(rows % kRowBlock == 0, "rows must be padded to whole registers");
   // 4 columns once 8 would need more than 32 accumulator registers (rows beyond 32: nx = 48 was
   // 5 % slower with 8)
@@ -38,8 +38,8 @@ inline void gemm(const double* __restrict a, const double* __restrict b, const d
 
 // c (+)= a * b in place.
 template <int rows, int depth, int cols, int lda, int ldb, int ldc, bool lower, bool b_transposed,
-          bool add>
-inline void gemm(const double* __restrict a, const double* __restrict b, double* c) noexcept {
+          bool add, class Scalar>
+inline void gemm(const Scalar* __restrict a, const Scalar* __restrict b, Scalar* c) noexcept {
   gemm<rows, depth, cols, lda, ldb, ldc, lower, b_transposed, add>(a, b, c, c);
 }
 
@@ -56,7 +56,7 @@ constexpr int gemv_chains(int packs) {
   if (kRowBlock == 8) return 4;
   return packs >= 12 ? 1 : packs >= 6 ? 2 : packs >= 4 ? 3 : 4;
 }
-template <int chains>
+template <int chains, class Pack>
 inline Pack sum_chains(const Pack* acc, int stride) noexcept {
   if constexpr (chains == 4) return (acc[0] + acc[stride]) + (acc[2 * stride] + acc[3 * stride]);
   else if constexpr (chains == 3) return (acc[0] + acc[stride]) + acc[2 * stride];
@@ -65,13 +65,14 @@ inline Pack sum_chains(const Pack* acc, int stride) noexcept {
 }
 }  // namespace detail
 
-template <int rows, int depth, int lda, bool add>
-inline void gemv(const double* __restrict a, const double* __restrict x, double* y) noexcept {
+template <int rows, int depth, int lda, bool add, class Scalar>
+inline void gemv(const Scalar* __restrict a, const Scalar* __restrict x, Scalar* y) noexcept {
   static_assert(rows % kRowBlock == 0, "rows must be padded to whole registers");
+  using Pack = detail::PackOf<Scalar>;
   constexpr int R = rows / kRowBlock, chains = detail::gemv_chains(R);
-  detail::Pack acc[chains][R] = {};
+  Pack acc[chains][R] = {};
   constexpr int whole = depth / chains * chains;
-  detail::Pack al;
+  Pack al;
   for (int l = 0; l < whole; l += chains)
 #pragma GCC unroll 4
     for (int s = 0; s < chains; ++s)
@@ -88,7 +89,7 @@ inline void gemv(const double* __restrict a, const double* __restrict x, double*
     }
 #pragma GCC unroll 16
   for (int r = 0; r < R; ++r) {
-    detail::Pack sum = detail::sum_chains<chains>(&acc[0][r], R);
+    Pack sum = detail::sum_chains<chains>(&acc[0][r], R);
     if (add) {
       detail::load(al, y + kRowBlock * r);
       sum += al;
@@ -101,37 +102,37 @@ inline void gemv(const double* __restrict a, const double* __restrict x, double*
 // read in place, one dot product per column. Any row count: it reads the QP's unpadded blocks.
 // Whole registers of the column and of x, multiplied lane by lane, then the lanes and the
 // remaining rows summed: a sequential sum would run at one FMA latency per row.
-template <int depth, int cols, int lda, bool add>
-inline void gemv_transposed(const double* __restrict a, const double* __restrict x,
-                            double* __restrict y) noexcept {
+template <int depth, int cols, int lda, bool add, class Scalar>
+inline void gemv_transposed(const Scalar* __restrict a, const Scalar* __restrict x,
+                            Scalar* __restrict y) noexcept {
   constexpr int whole = depth / kRowBlock * kRowBlock;
   for (int j = 0; j < cols; ++j) {
-    detail::Pack acc{}, al, xl;
+    detail::PackOf<Scalar> acc{}, al, xl;
 #pragma GCC unroll 16
     for (int l = 0; l < whole; l += kRowBlock) {
       detail::load(al, a + l + lda * j);
       detail::load(xl, x + l);
       acc += al * xl;
     }
-    double s = add ? y[j] : 0.0;
+    Scalar s = add ? y[j] : Scalar(0);
     for (int r = 0; r < kRowBlock; ++r) s += acc[r];
     for (int l = whole; l < depth; ++l) s += a[l + lda * j] * x[l];
     y[j] = s;
   }
 }
 #else
-template <int rows, int depth, int lda, bool add>
-inline void gemv(const double* __restrict a, const double* __restrict x, double* y) noexcept {
+template <int rows, int depth, int lda, bool add, class Scalar>
+inline void gemv(const Scalar* __restrict a, const Scalar* __restrict x, Scalar* y) noexcept {
   static_assert(rows % kRowBlock == 0, "rows must be padded to whole registers");
   detail::tile<rows, depth, 1, lda, depth, rows, false, add>(a, x, y, y);
 }
 
 // y[j] (+)= sum_l a(l, j) x[l] for j < cols, summed in the order of l (a' x with a read in place).
-template <int depth, int cols, int lda, bool add>
-inline void gemv_transposed(const double* __restrict a, const double* __restrict x,
-                            double* __restrict y) noexcept {
+template <int depth, int cols, int lda, bool add, class Scalar>
+inline void gemv_transposed(const Scalar* __restrict a, const Scalar* __restrict x,
+                            Scalar* __restrict y) noexcept {
   for (int j = 0; j < cols; ++j) {
-    double s = add ? y[j] : 0.0;
+    Scalar s = add ? y[j] : Scalar(0);
     for (int l = 0; l < depth; ++l) s += a[l + lda * j] * x[l];
     y[j] = s;
   }

@@ -21,15 +21,15 @@
 
 namespace ocpgen::linalg {
 
-template <int n>
+template <int n, class Scalar = double>
 class FixedLu {
  public:
   // The matrix to factorise, column-major: a[r + c * n]. clear() sets it to zero (one contiguous
   // fill: cheaper than visiting the listed nonzeros of L and U one by one); after factorise() it
   // holds L and U.
-  std::array<double, n * n>& matrix() noexcept { return lu_; }
+  std::array<Scalar, n * n>& matrix() noexcept { return lu_; }
 
-  void clear() noexcept { lu_.fill(0.0); }
+  void clear() noexcept { lu_.fill(Scalar(0)); }
 
   void factorise() noexcept {
     int l_count = 0, u_count = 0;
@@ -38,10 +38,10 @@ class FixedLu {
       // of L goes, pending the scaling), so that the scaling visits these rows only.
       l_start_[k] = l_count;
       int p = k;
-      double biggest = std::abs(at(k, k));
+      Scalar biggest = std::abs(at(k, k));
       for (int i = k + 1; i < n; ++i) {
-        const double v = at(i, k);
-        if (v == 0.0) continue;
+        const Scalar v = at(i, k);
+        if (v == 0) continue;
         l_row_[l_count++] = static_cast<Index>(i);
         if (std::abs(v) > biggest) {
           biggest = std::abs(v);
@@ -52,23 +52,23 @@ class FixedLu {
       if (p != k) {
         for (int j = k; j < n; ++j) std::swap(at(k, j), at(p, j));
       }
-      const double pivot = at(k, k);
-      inverse_[k] = 1.0 / pivot;
+      const Scalar pivot = at(k, k);
+      inverse_[k] = Scalar(1) / pivot;
       // Multiplying by 1 / pivot is one rounding away from dividing, and much cheaper, unless
       // 1 / pivot is subnormal (pivots above ~4e307) or not finite (a zero pivot).
-      multiply_[k] = std::abs(inverse_[k]) >= std::numeric_limits<double>::min() &&
-                     std::abs(inverse_[k]) <= std::numeric_limits<double>::max();
+      multiply_[k] = std::abs(inverse_[k]) >= std::numeric_limits<Scalar>::min() &&
+                     std::abs(inverse_[k]) <= std::numeric_limits<Scalar>::max();
       // Column k of L, and [first, end): its rows from the first to the last nonzero. The rows
       // listed above (row p now holds the old diagonal, maybe a zero) are scaled and kept while
       // nonzero (a product can underflow).
       const int listed = l_count;
       l_count = l_start_[k];
       int first = n, end = k + 1;
-      if (biggest != 0.0) {
+      if (biggest != 0) {
         for (int e = l_start_[k]; e < listed; ++e) {
           const int i = l_row_[e];
           at(i, k) = multiply_[k] ? at(i, k) * inverse_[k] : at(i, k) / pivot;
-          if (at(i, k) != 0.0) {
+          if (at(i, k) != 0) {
             l_row_[l_count++] = static_cast<Index>(i);
             first = first == n ? i : first;
             end = i + 1;
@@ -78,10 +78,10 @@ class FixedLu {
       // Row k of U, and the rank-1 update of the trailing columns it reaches (over a range of
       // rows: the nonzeros of a column of L are close together, and a contiguous loop vectorises).
       u_start_[k] = u_count;
-      const double* lk = &lu_[k * n];
+      const Scalar* lk = &lu_[k * n];
       for (int j = k + 1; j < n; ++j) {
-        const double ukj = at(k, j);
-        if (ukj == 0.0) continue;
+        const Scalar ukj = at(k, j);
+        if (ukj == 0) continue;
         u_column_[u_count++] = static_cast<Index>(j);
         axpy_range(-ukj, lk, &lu_[j * n], first, end);
       }
@@ -92,7 +92,7 @@ class FixedLu {
 
   // Solves A X = B in place; b is row-major n x m: b[i * m + j].
   template <int m>
-  void solve_in_place(std::array<double, n * m>& b) const noexcept {
+  void solve_in_place(std::array<Scalar, n * m>& b) const noexcept {
     for (int k = 0; k < n; ++k) {  // L y = P b: swap k, then eliminate with column k of L
       if (pivot_[k] != k) {
         for (int j = 0; j < m; ++j) std::swap(b[k * m + j], b[pivot_[k] * m + j]);
@@ -110,30 +110,30 @@ class FixedLu {
       if (multiply_[k]) {
         for (int j = 0; j < m; ++j) b[k * m + j] *= inverse_[k];
       } else {
-        const double ukk = at(k, k);
+        const Scalar ukk = at(k, k);
         for (int j = 0; j < m; ++j) b[k * m + j] /= ukk;
       }
     }
   }
 
  private:
-  double& at(int r, int c) noexcept { return lu_[r + c * n]; }
-  double at(int r, int c) const noexcept { return lu_[r + c * n]; }
+  Scalar& at(int r, int c) noexcept { return lu_[r + c * n]; }
+  Scalar at(int r, int c) const noexcept { return lu_[r + c * n]; }
 
   // Distinct columns or rows of one array never overlap: __restrict lets the loops vectorise
   // without run-time overlap checks.
   template <int m>
-  static void axpy(double alpha, const double* __restrict x, double* __restrict y) noexcept {
+  static void axpy(Scalar alpha, const Scalar* __restrict x, Scalar* __restrict y) noexcept {
     for (int j = 0; j < m; ++j) y[j] += alpha * x[j];
   }
-  static void axpy_range(double alpha, const double* __restrict x, double* __restrict y, int first,
+  static void axpy_range(Scalar alpha, const Scalar* __restrict x, Scalar* __restrict y, int first,
                          int end) noexcept {
     for (int i = first; i < end; ++i) y[i] += alpha * x[i];
   }
 
-  std::array<double, n * n> lu_{};
+  std::array<Scalar, n * n> lu_{};
   std::array<int, n> pivot_{};
-  std::array<double, n> inverse_{};  // 1 / u_kk
+  std::array<Scalar, n> inverse_{};  // 1 / u_kk
   std::array<bool, n> multiply_{};   // whether to scale by inverse_[k] (else divide by u_kk)
   // Nonzeros of column k of L: rows l_row_[l_start_[k] .. l_start_[k + 1]); of row k of U right
   // of the diagonal: columns u_column_[u_start_[k] .. u_start_[k + 1]).

@@ -10,17 +10,17 @@
 
 namespace ocpgen::linalg {
 
-template <int n>
+template <int n, class Scalar = double>
 struct PackedSymmetric {
   static constexpr int size = n * (n + 1) / 2;
-  Eigen::Matrix<double, size, 1> lower;
+  Eigen::Matrix<Scalar, size, 1> lower;
 
   // full(i, j) for i >= j (column j of the triangle starts at j n - j (j - 1) / 2)
   static constexpr int offset(int j) noexcept { return j * n - j * (j - 1) / 2; }
 
   // Packs the lower triangle of the full matrix a (the upper one is not read).
   template <int ld>
-  void pack(const double* a) noexcept {
+  void pack(const Scalar* a) noexcept {
 #pragma GCC unroll 64
     for (int j = 0; j < n; ++j)
 #pragma GCC unroll 64
@@ -30,13 +30,13 @@ struct PackedSymmetric {
 
   // Writes both triangles into a.
   template <int ld>
-  void unpack(double* __restrict a) const noexcept {
+  void unpack(Scalar* __restrict a) const noexcept {
 #pragma GCC unroll 64
     for (int j = 0; j < n; ++j)
 #pragma GCC unroll 64
       for (int i = 0; i < n; ++i) {
         if (i < j) continue;
-        const double v = lower[offset(j) + i - j];
+        const Scalar v = lower[offset(j) + i - j];
         a[i + ld * j] = v;
         if (i > j) a[j + ld * i] = v;
       }

@@ -14,14 +14,16 @@
 namespace ocpgen::nlp {
 
 // L1/L2 penalty of violating lower <= h <= upper by the optimal slack.
-inline double soft_penalty(double h, double lower, double upper, double zl, double zu, double Zl,
-                           double Zu) noexcept {
-  const double vl = std::max(0.0, lower - h), vu = std::max(0.0, h - upper);
-  return zl * vl + 0.5 * Zl * vl * vl + zu * vu + 0.5 * Zu * vu * vu;
+template <class Scalar>
+Scalar soft_penalty(Scalar h, Scalar lower, Scalar upper, Scalar zl, Scalar zu, Scalar Zl, Scalar Zu) noexcept {
+  const Scalar vl = std::max(Scalar(0), lower - h), vu = std::max(Scalar(0), h - upper);
+  constexpr Scalar half = 0.5;
+  return zl * vl + half * Zl * vl * vl + zu * vu + half * Zu * vu * vu;
 }
 
-inline double violation(double v, double lower, double upper) noexcept {
-  return std::max(0.0, lower - v) + std::max(0.0, v - upper);
+template <class Scalar>
+Scalar violation(Scalar v, Scalar lower, Scalar upper) noexcept {
+  return std::max(Scalar(0), lower - v) + std::max(Scalar(0), v - upper);
 }
 
 // Position of row i among the soft rows idxs (std::array or Eigen vector), or -1.
@@ -34,71 +36,73 @@ int soft_slot(const Idx& idxs, int i) noexcept {
 }
 
 // 1/2 sum_i w_i r_i^2.
-template <int n>
-double least_squares(const qp::Vec<n>& r, const qp::Vec<n>& w) noexcept {
-  return 0.5 * (w.array() * r.array().square()).sum();
+template <int n, class Scalar>
+Scalar least_squares(const qp::Vec<n, Scalar>& r, const qp::Vec<n, Scalar>& w) noexcept {
+  return Scalar(0.5) * (w.array() * r.array().square()).sum();
 }
 
 // The model's residuals and path rows by value: its value-only functions where it has them,
 // else its full functions with the Jacobians written to scratch here.
-template <OcpModel M>
-void stage_residual_value(const double* x, const double* u, const double* p, double* r) noexcept {
+template <OcpModel M, class Scalar = scalar_t<M>>
+void stage_residual_value(const Scalar* x, const Scalar* u, const Scalar* p, Scalar* r) noexcept {
   if constexpr (requires { M::stage_residual_value(x, u, p, r); }) {
     M::stage_residual_value(x, u, p, r);
   } else {
-    qp::Mat<M::ny, M::nx> Jx;
-    qp::Mat<M::ny, M::nu> Ju;
+    qp::Mat<M::ny, M::nx, Scalar> Jx;
+    qp::Mat<M::ny, M::nu, Scalar> Ju;
     M::stage_residual(x, u, p, r, Jx.data(), Ju.data());
   }
 }
 
-template <OcpModel M>
-void terminal_residual_value(const double* x, const double* p, double* r) noexcept {
+template <OcpModel M, class Scalar = scalar_t<M>>
+void terminal_residual_value(const Scalar* x, const Scalar* p, Scalar* r) noexcept {
   if constexpr (requires { M::terminal_residual_value(x, p, r); }) {
     M::terminal_residual_value(x, p, r);
   } else {
-    qp::Mat<M::nyN, M::nx> Jx;
+    qp::Mat<M::nyN, M::nx, Scalar> Jx;
     M::terminal_residual(x, p, r, Jx.data());
   }
 }
 
-template <OcpModel M>
-void stage_constraint_value(const double* x, const double* u, const double* p, double* h) noexcept {
+template <OcpModel M, class Scalar = scalar_t<M>>
+void stage_constraint_value(const Scalar* x, const Scalar* u, const Scalar* p, Scalar* h) noexcept {
   if constexpr (requires { M::stage_constraint_value(x, u, p, h); }) {
     M::stage_constraint_value(x, u, p, h);
   } else {
-    qp::Mat<M::nh, M::nx> Jx;
-    qp::Mat<M::nh, M::nu> Ju;
+    qp::Mat<M::nh, M::nx, Scalar> Jx;
+    qp::Mat<M::nh, M::nu, Scalar> Ju;
     M::stage_constraint(x, u, p, h, Jx.data(), Ju.data());
   }
 }
 
-template <OcpModel M>
-void terminal_constraint_value(const double* x, const double* p, double* h) noexcept {
+template <OcpModel M, class Scalar = scalar_t<M>>
+void terminal_constraint_value(const Scalar* x, const Scalar* p, Scalar* h) noexcept {
   if constexpr (requires { M::terminal_constraint_value(x, p, h); }) {
     M::terminal_constraint_value(x, p, h);
   } else {
-    qp::Mat<M::nhN, M::nx> Jx;
+    qp::Mat<M::nhN, M::nx, Scalar> Jx;
     M::terminal_constraint(x, p, h, Jx.data());
   }
 }
 
 // Running sums over nodes. objective = least_squares + soft_penalty, summed in node order (each
 // part is also kept on its own for reports); infeasibility is the L1 violation of hard rows.
+template <class Scalar = double>
 struct NlpValue {
-  double objective = 0.0, least_squares = 0.0, soft_penalty = 0.0, infeasibility = 0.0;
+  Scalar objective = 0, least_squares = 0, soft_penalty = 0, infeasibility = 0;
 };
 
 namespace detail {
 
 // Path rows h within [lh, uh]: soft ones (idxs) add their penalty, hard ones their violation.
-template <int n, int ns, class Idx>
-void add_rows(NlpValue& v, const qp::Vec<n>& h, const qp::Vec<n>& lh, const qp::Vec<n>& uh, const Idx& idxs,
-              const qp::Vec<ns>& zl, const qp::Vec<ns>& zu, const qp::Vec<ns>& Zl, const qp::Vec<ns>& Zu) noexcept {
+template <int n, int ns, class Idx, class Scalar>
+void add_rows(NlpValue<Scalar>& v, const qp::Vec<n, Scalar>& h, const qp::Vec<n, Scalar>& lh, const qp::Vec<n, Scalar>& uh,
+              const Idx& idxs, const qp::Vec<ns, Scalar>& zl, const qp::Vec<ns, Scalar>& zu,
+              const qp::Vec<ns, Scalar>& Zl, const qp::Vec<ns, Scalar>& Zu) noexcept {
   for (int i = 0; i < n; ++i) {
     const int j = soft_slot(idxs, i);
     if (j >= 0) {
-      const double s = soft_penalty(h(i), lh(i), uh(i), zl(j), zu(j), Zl(j), Zu(j));
+      const Scalar s = soft_penalty(h(i), lh(i), uh(i), zl(j), zu(j), Zl(j), Zu(j));
       v.objective += s;
       v.soft_penalty += s;
     } else {
@@ -110,44 +114,44 @@ void add_rows(NlpValue& v, const qp::Vec<n>& h, const qp::Vec<n>& lh, const qp::
 }  // namespace detail
 
 // Stage k < N at (x, u): its residuals, its path rows, its control box.
-template <OcpModel M>
-void add_stage_value(NlpValue& v, const double* x, const double* u, const double* p) noexcept {
-  qp::Vec<M::ny> r, w;
+template <OcpModel M, class Scalar = scalar_t<M>>
+void add_stage_value(NlpValue<Scalar>& v, const Scalar* x, const Scalar* u, const Scalar* p) noexcept {
+  qp::Vec<M::ny, Scalar> r, w;
   stage_residual_value<M>(x, u, p, r.data());
   M::stage_weights(p, w.data());
-  const double ls = least_squares<M::ny>(r, w);
+  const Scalar ls = least_squares<M::ny>(r, w);
   v.objective += ls;
   v.least_squares += ls;
-  qp::Vec<M::nh> h, lh, uh;
-  qp::Vec<M::nsh> zl, zu, Zl, Zu;
+  qp::Vec<M::nh, Scalar> h, lh, uh;
+  qp::Vec<M::nsh, Scalar> zl, zu, Zl, Zu;
   stage_constraint_value<M>(x, u, p, h.data());
   M::stage_constraint_bounds(p, lh.data(), uh.data());
   M::stage_slack_weights(p, zl.data(), zu.data(), Zl.data(), Zu.data());
   detail::add_rows<M::nh, M::nsh>(v, h, lh, uh, M::idxsh, zl, zu, Zl, Zu);
-  qp::Vec<M::nbu> lbu, ubu;
+  qp::Vec<M::nbu, Scalar> lbu, ubu;
   M::control_bounds(p, lbu.data(), ubu.data());
   for (int i = 0; i < M::nbu; ++i) v.infeasibility += violation(u[M::idxbu[i]], lbu(i), ubu(i));
 }
 
 // The state box of node k >= 1 (x_0 is fixed by the initial-value embedding).
-template <OcpModel M>
-void add_state_box_value(NlpValue& v, const double* x, const double* p) noexcept {
-  qp::Vec<M::nbx> lbx, ubx;
+template <OcpModel M, class Scalar = scalar_t<M>>
+void add_state_box_value(NlpValue<Scalar>& v, const Scalar* x, const Scalar* p) noexcept {
+  qp::Vec<M::nbx, Scalar> lbx, ubx;
   M::state_bounds(p, lbx.data(), ubx.data());
   for (int i = 0; i < M::nbx; ++i) v.infeasibility += violation(x[M::idxbx[i]], lbx(i), ubx(i));
 }
 
 // The terminal node's residuals and path rows (its state box: add_state_box_value).
-template <OcpModel M>
-void add_terminal_value(NlpValue& v, const double* x, const double* p) noexcept {
-  qp::Vec<M::nyN> r, w;
+template <OcpModel M, class Scalar = scalar_t<M>>
+void add_terminal_value(NlpValue<Scalar>& v, const Scalar* x, const Scalar* p) noexcept {
+  qp::Vec<M::nyN, Scalar> r, w;
   terminal_residual_value<M>(x, p, r.data());
   M::terminal_weights(p, w.data());
-  const double ls = least_squares<M::nyN>(r, w);
+  const Scalar ls = least_squares<M::nyN>(r, w);
   v.objective += ls;
   v.least_squares += ls;
-  qp::Vec<M::nhN> h, lh, uh;
-  qp::Vec<M::nshN> zl, zu, Zl, Zu;
+  qp::Vec<M::nhN, Scalar> h, lh, uh;
+  qp::Vec<M::nshN, Scalar> zl, zu, Zl, Zu;
   terminal_constraint_value<M>(x, p, h.data());
   M::terminal_constraint_bounds(p, lh.data(), uh.data());
   M::terminal_slack_weights(p, zl.data(), zu.data(), Zl.data(), Zu.data());

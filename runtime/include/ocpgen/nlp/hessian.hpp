@@ -41,8 +41,8 @@ struct CurvatureAdded {
 namespace detail {
 
 // H (the node's curvature) += [Q S'; S R]; projected if asked; written back to the blocks.
-template <int nx, int nu, class Qm, class Sm, class Rm>
-bool add_to_stage_blocks(qp::Mat<nx + nu, nx + nu>& H, Qm& Q, Sm& S, Rm& R, Projection projection) noexcept {
+template <int nx, int nu, class Qm, class Sm, class Rm, class Scalar>
+bool add_to_stage_blocks(qp::Mat<nx + nu, nx + nu, Scalar>& H, Qm& Q, Sm& S, Rm& R, Projection projection) noexcept {
   H.template topLeftCorner<nx, nx>() += Q;
   H.template bottomLeftCorner<nu, nx>() += S;
   H.template topRightCorner<nx, nu>() += S.transpose();
@@ -61,14 +61,15 @@ bool add_to_stage_blocks(qp::Mat<nx + nu, nx + nu>& H, Qm& Q, Sm& S, Rm& R, Proj
 template <OcpModel M, class Qp, class Sol, class X, class U, class P>
 CurvatureAdded add_constraint_curvature(Qp& qp, const Sol& duals, const X& x, const U& u, const P& p,
                                         Projection projection) noexcept {
+  using Scalar = scalar_t<M>;
   constexpr int N = M::N, nx = M::nx, nu = M::nu, nw = nx + nu, nh = M::nh, nhN = M::nhN;
   CurvatureAdded out;
   if constexpr (HasSecondDerivatives<M>) {
     if constexpr (nh > 0) {
-      qp::Mat<nw, nw> H;
+      qp::Mat<nw, nw, Scalar> H;
       for (int k = 0; k < N; ++k) {
-        const qp::Vec<nh> c = duals.lam_ug[k] - duals.lam_lg[k];
-        if (c.isZero(0.0)) continue;
+        const qp::Vec<nh, Scalar> c = duals.lam_ug[k] - duals.lam_lg[k];
+        if (c.isZero(Scalar(0))) continue;
         M::stage_constraint_hessian(x[k].data(), u[k].data(), p[k].data(), c.data(), H.data());
         if (!all_finite(H.data(), nw * nw)) return {out.added, out.projected, false};
         if (detail::add_to_stage_blocks<nx, nu>(H, qp.Q[k], qp.S[k], qp.R[k], projection)) out.projected = true;
@@ -76,9 +77,9 @@ CurvatureAdded add_constraint_curvature(Qp& qp, const Sol& duals, const X& x, co
       }
     }
     if constexpr (nhN > 0) {
-      const qp::Vec<nhN> c = duals.lam_ugN - duals.lam_lgN;
-      if (!c.isZero(0.0)) {
-        qp::Mat<nx, nx> H;
+      const qp::Vec<nhN, Scalar> c = duals.lam_ugN - duals.lam_lgN;
+      if (!c.isZero(Scalar(0))) {
+        qp::Mat<nx, nx, Scalar> H;
         M::terminal_constraint_hessian(x[N].data(), p[N].data(), c.data(), H.data());
         if (!all_finite(H.data(), nx * nx)) return {out.added, out.projected, false};
         H += qp.Q[N];

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <type_traits>
 
 #include "ocpgen/model.hpp"
 #include "ocpgen/qp/ocp_qp.hpp"
@@ -15,7 +16,8 @@
 namespace ocpgen::nlp {
 
 template <OcpModel M>
-inline constexpr qp::Dims qp_dims{M::N, M::nx, M::nu, M::nbx, M::nbu, M::nh, M::nhN, M::nsh, M::nshN};
+inline constexpr qp::Dims qp_dims{M::N, M::nx, M::nu, M::nbx, M::nbu, M::nh, M::nhN, M::nsh, M::nshN,
+                                   std::is_same_v<scalar_t<M>, float> ? qp::Precision::float_ : qp::Precision::double_};
 
 // Every stage field of a QP solution, then every terminal one: f(stages) and g(terminal vector).
 template <qp::Dims dm, class Solution, class Stages, class Terminal>
@@ -29,7 +31,7 @@ template <qp::Dims dm>
 void zero_solution(qp::OcpQpSolution<dm>& s) noexcept {
   for_each_field<dm>(s, [](auto& stages) { for (auto& v : stages) v.setZero(); },
                      [](auto& v) { v.setZero(); });
-  s.objective = 0.0;
+  s.objective = 0;
 }
 
 // Stage-wise data one interval forward; the last entry is kept (duplicated).
@@ -41,9 +43,10 @@ void shift_stages(std::array<T, n>& a) noexcept {
 template <OcpModel M>
 struct Iterate {
   static constexpr int N = M::N, nx = M::nx, nu = M::nu, np = M::np;
-  using State = std::array<double, nx>;
-  using Control = std::array<double, nu>;
-  using Parameters = std::array<double, np>;
+  using Scalar = scalar_t<M>;
+  using State = std::array<Scalar, nx>;
+  using Control = std::array<Scalar, nu>;
+  using Parameters = std::array<Scalar, np>;
   using States = std::array<State, N + 1>;
   using Controls = std::array<Control, N>;
   using Multipliers = qp::OcpQpSolution<qp_dims<M>>;
@@ -55,8 +58,8 @@ struct Iterate {
 
   Iterate() noexcept {
     for (auto& pk : p) pk = M::default_parameters;
-    for (auto& xk : x) xk.fill(0.0);
-    for (auto& uk : u) uk.fill(0.0);
+    for (auto& xk : x) xk.fill(Scalar(0));
+    for (auto& uk : u) uk.fill(Scalar(0));
     zero_solution(multipliers);
   }
 
@@ -70,7 +73,7 @@ struct Iterate {
 
   // (xs, us) = (x, u) + alpha * step; xs, us may be x and u themselves (entry by entry).
   template <class Step>
-  void point_along_step(const Step& step, double alpha, States& xs, Controls& us) const noexcept {
+  void point_along_step(const Step& step, Scalar alpha, States& xs, Controls& us) const noexcept {
     for (int k = 0; k <= N; ++k) {
       for (int i = 0; i < nx; ++i) xs[k][i] = x[k][i] + alpha * step.x[k](i);
     }
@@ -82,11 +85,11 @@ struct Iterate {
   // An interior-point iterate stopped by its cap may lie outside its bounds: its controls are
   // clipped into the control bounds, so an applied control is one the actuators accept.
   void clamp_controls_to_bounds() noexcept {
-    std::array<double, M::nbu> lb{}, ub{};
+    std::array<Scalar, M::nbu> lb{}, ub{};
     for (int k = 0; k < N; ++k) {
       M::control_bounds(p[k].data(), lb.data(), ub.data());
       for (int i = 0; i < M::nbu; ++i) {
-        double& v = u[k][M::idxbu[i]];
+        Scalar& v = u[k][M::idxbu[i]];
         v = std::min(std::max(v, lb[i]), ub[i]);
       }
     }

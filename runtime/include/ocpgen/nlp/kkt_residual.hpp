@@ -12,8 +12,8 @@ namespace ocpgen::nlp {
 // Max norm for the QP q linearised at the iterate (x_0 its first state) with its multipliers d,
 // for the measured state x0, which is written into q as the QP's embedding. The zero-step point is
 // a copy of d on the stack (the QP solution's size).
-template <class Qp, class Sol>
-double kkt_residual(Qp& q, const Sol& d, const double* x0, const double* x_0) noexcept {
+template <class Qp, class Sol, class Scalar>
+double kkt_residual(Qp& q, const Sol& d, const Scalar* x0, const Scalar* x_0) noexcept {
   for (int i = 0; i < Qp::dims.nx; ++i) q.x0(i) = x0[i] - x_0[i];
   Sol zero_step = d;
   for (auto& v : zero_step.x) v.setZero();

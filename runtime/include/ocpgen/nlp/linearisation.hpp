@@ -47,7 +47,7 @@ int row_nonzeros(const Pattern* pattern, const Jacobian& J, int i, std::array<in
     for (int e = pattern->start[i]; e < pattern->start[i + 1]; ++e) nonzero[count++] = pattern->col[e];
   } else {
     for (int j = 0; j < nw; ++j) {
-      if (J(i, j) != 0.0) nonzero[count++] = j;
+      if (J(i, j) != 0) nonzero[count++] = j;
     }
   }
   return count;
@@ -59,20 +59,20 @@ int row_nonzeros(const Pattern* pattern, const Jacobian& J, int i, std::array<in
 // nonzero that is zero at this point adds exact zeros, so the pattern and the value scan give the
 // same sums. Each product goes to add_h(a, b, t) for both H(a, b) and H(b, a) (a < b), so H is
 // exactly symmetric; H starts at zero (the caller's).
-template <int ny, int nw, class Pattern, class Jacobian, class AddH>
-void gauss_newton(const qp::Vec<ny>& r, const qp::Vec<ny>& w, const Jacobian& J, const Pattern* pattern,
-                  AddH&& add_h, qp::Vec<nw>& g) noexcept {
+template <int ny, int nw, class Pattern, class Jacobian, class AddH, class Scalar>
+void gauss_newton(const qp::Vec<ny, Scalar>& r, const qp::Vec<ny, Scalar>& w, const Jacobian& J, const Pattern* pattern,
+                  AddH&& add_h, qp::Vec<nw, Scalar>& g) noexcept {
   g.setZero();
   std::array<int, nw> nonzero{};
   for (int i = 0; i < ny; ++i) {
     const int count = row_nonzeros<ny, nw>(pattern, J, i, nonzero);
     for (int a = 0; a < count; ++a) {
       const int ja = nonzero[a];
-      const double wJa = w(i) * J(i, ja);
+      const Scalar wJa = w(i) * J(i, ja);
       g(ja) += wJa * r(i);
       add_h(ja, ja, wJa * J(i, ja));
       for (int b = a + 1; b < count; ++b) {
-        const double t = wJa * J(i, nonzero[b]);
+        const Scalar t = wJa * J(i, nonzero[b]);
         add_h(ja, nonzero[b], t);
         add_h(nonzero[b], ja, t);
       }
@@ -108,19 +108,20 @@ const auto* terminal_residual_rows() noexcept {
 // The residual Jacobian of one node at a time, held by the caller (not on the stack).
 template <OcpModel M>
 using ResidualJacobianScratch =
-    std::array<double, (M::ny * (M::nx + M::nu) > M::nyN * M::nx ? M::ny * (M::nx + M::nu) : M::nyN * M::nx)>;
+    std::array<scalar_t<M>, (M::ny * (M::nx + M::nu) > M::nyN * M::nx ? M::ny * (M::nx + M::nu) : M::nyN * M::nx)>;
 
 // The Gauss-Newton blocks Q_k, S_k, R_k and gradient q_k, r_k of stage k, diag(Q), diag(R) raised
 // by `regularisation`; false if the residuals are not finite.
 template <OcpModel M, class Qp>
-bool stage_cost_blocks(Qp& qp, int k, const double* x, const double* u, const double* p, double regularisation,
-                       ResidualJacobianScratch<M>& scratch) noexcept {
+bool stage_cost_blocks(Qp& qp, int k, const scalar_t<M>* x, const scalar_t<M>* u, const scalar_t<M>* p,
+                       scalar_t<M> regularisation, ResidualJacobianScratch<M>& scratch) noexcept {
+  using Scalar = scalar_t<M>;
   constexpr int ny = M::ny, nx = M::nx, nu = M::nu, nw = nx + nu;
-  qp::Vec<ny> r, w;
-  Eigen::Map<qp::Mat<ny, nw>> J(scratch.data());  // [Jx Ju]
+  qp::Vec<ny, Scalar> r, w;
+  Eigen::Map<qp::Mat<ny, nw, Scalar>> J(scratch.data());  // [Jx Ju]
   M::stage_residual(x, u, p, r.data(), J.data(), J.data() + ny * nx);
   M::stage_weights(p, w.data());
-  qp::Vec<nw> g;
+  qp::Vec<nw, Scalar> g;
   // H = [Q S'; S R] straight into the QP's blocks (its upper-right block S' is not stored)
   auto& Q = qp.Q[k];
   auto& S = qp.S[k];
@@ -128,7 +129,7 @@ bool stage_cost_blocks(Qp& qp, int k, const double* x, const double* u, const do
   Q.setZero();
   S.setZero();
   R.setZero();
-  gauss_newton<ny, nw>(r, w, J, stage_residual_rows<M>(), [&](int a, int b, double t) {
+  gauss_newton<ny, nw>(r, w, J, stage_residual_rows<M>(), [&](int a, int b, Scalar t) {
     if (a < nx && b < nx) Q(a, b) += t;
     else if (a >= nx && b < nx) S(a - nx, b) += t;
     else if (a >= nx) R(a - nx, b - nx) += t;
@@ -141,25 +142,26 @@ bool stage_cost_blocks(Qp& qp, int k, const double* x, const double* u, const do
 }
 
 template <OcpModel M, class Qp>
-bool terminal_cost_blocks(Qp& qp, const double* x, const double* p, double regularisation,
+bool terminal_cost_blocks(Qp& qp, const scalar_t<M>* x, const scalar_t<M>* p, scalar_t<M> regularisation,
                           ResidualJacobianScratch<M>& scratch) noexcept {
+  using Scalar = scalar_t<M>;
   constexpr int nyN = M::nyN, nx = M::nx, N = M::N;
-  qp::Vec<nyN> r, w;
-  Eigen::Map<qp::Mat<nyN, nx>> Jx(scratch.data());
+  qp::Vec<nyN, Scalar> r, w;
+  Eigen::Map<qp::Mat<nyN, nx, Scalar>> Jx(scratch.data());
   M::terminal_residual(x, p, r.data(), Jx.data());
   M::terminal_weights(p, w.data());
   auto& Q = qp.Q[N];
   Q.setZero();
-  gauss_newton<nyN, nx>(r, w, Jx, terminal_residual_rows<M>(), [&](int a, int b, double t) { Q(a, b) += t; },
+  gauss_newton<nyN, nx>(r, w, Jx, terminal_residual_rows<M>(), [&](int a, int b, Scalar t) { Q(a, b) += t; },
                         qp.q[N]);
   Q.diagonal().array() += regularisation;
   return all_finite(r.data(), nyN) && all_finite(Jx.data(), nyN * nx) && all_finite(w.data(), nyN);
 }
 
 // [lower - v, upper - v]: a box of the step around the iterate's value v.
-template <int n, class Idx>
-void shift_box(const double* value, const Idx& idx, const qp::Vec<n>& lower, const qp::Vec<n>& upper,
-               qp::Vec<n>& step_lower, qp::Vec<n>& step_upper) noexcept {
+template <int n, class Idx, class Scalar>
+void shift_box(const Scalar* value, const Idx& idx, const qp::Vec<n, Scalar>& lower, const qp::Vec<n, Scalar>& upper,
+               qp::Vec<n, Scalar>& step_lower, qp::Vec<n, Scalar>& step_upper) noexcept {
   for (int i = 0; i < n; ++i) {
     step_lower(i) = lower(i) - value[idx[i]];
     step_upper(i) = upper(i) - value[idx[i]];
@@ -168,10 +170,11 @@ void shift_box(const double* value, const Idx& idx, const qp::Vec<n>& lower, con
 
 // Stage k's path rows (values into h), slack weights and boxes; false if not finite.
 template <OcpModel M, class Qp>
-bool stage_constraint_rows(Qp& qp, int k, const double* x, const double* u, const double* p,
-                           std::array<double, M::nh>& h) noexcept {
+bool stage_constraint_rows(Qp& qp, int k, const scalar_t<M>* x, const scalar_t<M>* u, const scalar_t<M>* p,
+                           std::array<scalar_t<M>, M::nh>& h) noexcept {
+  using Scalar = scalar_t<M>;
   constexpr int nh = M::nh;
-  qp::Vec<nh> lh, uh;
+  qp::Vec<nh, Scalar> lh, uh;
   M::stage_constraint(x, u, p, h.data(), qp.C[k].data(), qp.D[k].data());
   M::stage_constraint_bounds(p, lh.data(), uh.data());
   for (int i = 0; i < nh; ++i) {
@@ -179,21 +182,23 @@ bool stage_constraint_rows(Qp& qp, int k, const double* x, const double* u, cons
     qp.ug[k](i) = uh(i) - h[i];
   }
   M::stage_slack_weights(p, qp.zl[k].data(), qp.zu[k].data(), qp.Zl[k].data(), qp.Zu[k].data());
-  qp::Vec<M::nbx> lbx, ubx;
+  qp::Vec<M::nbx, Scalar> lbx, ubx;
   if (k > 0) {  // x_0 is fixed by the embedding: its bounds are not the QP's business
     M::state_bounds(p, lbx.data(), ubx.data());
     shift_box<M::nbx>(x, M::idxbx, lbx, ubx, qp.lbx[k], qp.ubx[k]);
   }
-  qp::Vec<M::nbu> lbu, ubu;
+  qp::Vec<M::nbu, Scalar> lbu, ubu;
   M::control_bounds(p, lbu.data(), ubu.data());
   shift_box<M::nbu>(u, M::idxbu, lbu, ubu, qp.lbu[k], qp.ubu[k]);
   return all_finite(h.data(), nh) && all_finite(qp.C[k].data(), nh * M::nx) && all_finite(qp.D[k].data(), nh * M::nu);
 }
 
 template <OcpModel M, class Qp>
-bool terminal_constraint_rows(Qp& qp, const double* x, const double* p, std::array<double, M::nhN>& h) noexcept {
+bool terminal_constraint_rows(Qp& qp, const scalar_t<M>* x, const scalar_t<M>* p,
+                              std::array<scalar_t<M>, M::nhN>& h) noexcept {
+  using Scalar = scalar_t<M>;
   constexpr int nhN = M::nhN, N = M::N;
-  qp::Vec<nhN> lh, uh;
+  qp::Vec<nhN, Scalar> lh, uh;
   M::terminal_constraint(x, p, h.data(), qp.CN.data());
   M::terminal_constraint_bounds(p, lh.data(), uh.data());
   for (int i = 0; i < nhN; ++i) {
@@ -201,7 +206,7 @@ bool terminal_constraint_rows(Qp& qp, const double* x, const double* p, std::arr
     qp.ugN(i) = uh(i) - h[i];
   }
   M::terminal_slack_weights(p, qp.zlN.data(), qp.zuN.data(), qp.ZlN.data(), qp.ZuN.data());
-  qp::Vec<M::nbx> lbx, ubx;
+  qp::Vec<M::nbx, Scalar> lbx, ubx;
   M::state_bounds(p, lbx.data(), ubx.data());
   shift_box<M::nbx>(x, M::idxbx, lbx, ubx, qp.lbx[N], qp.ubx[N]);
   return all_finite(h.data(), nhN) && all_finite(qp.CN.data(), nhN * M::nx);

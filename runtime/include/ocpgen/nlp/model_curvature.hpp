@@ -19,11 +19,12 @@ template <OcpModel M, class Qp, class Sol, class Warm, class X, class U, class P
 bool add_model_curvature(Qp& qp, const Sol& duals, Integrator<M>& integrator, const Warm& warm, const X& x,
                          const U& u, const P& p) noexcept {
   if constexpr (HasSecondDerivatives<M>) {
+    using Scalar = scalar_t<M>;
     constexpr int nx = M::nx, nu = M::nu, nw = nx + nu;
-    qp::Vec<M::ny> r, w, c;
-    qp::Mat<M::ny, nx> Jrx;
-    qp::Mat<M::ny, nu> Jru;
-    qp::Mat<nw, nw> H, Hr;
+    qp::Vec<M::ny, Scalar> r, w, c;
+    qp::Mat<M::ny, nx, Scalar> Jrx;
+    qp::Mat<M::ny, nu, Scalar> Jru;
+    qp::Mat<nw, nw, Scalar> H, Hr;
     for (int k = 0; k < M::N; ++k) {
       M::stage_residual(x[k].data(), u[k].data(), p[k].data(), r.data(), Jrx.data(), Jru.data());
       M::stage_weights(p[k].data(), w.data());
@@ -41,9 +42,9 @@ bool add_model_curvature(Qp& qp, const Sol& duals, Integrator<M>& integrator, co
       qp.S[k] += H.template bottomLeftCorner<nu, nx>();
       qp.R[k] += H.template bottomRightCorner<nu, nu>();
     }
-    qp::Vec<M::nyN> rN, wN, cN;
-    qp::Mat<M::nyN, nx> JrN;
-    qp::Mat<nx, nx> HN;
+    qp::Vec<M::nyN, Scalar> rN, wN, cN;
+    qp::Mat<M::nyN, nx, Scalar> JrN;
+    qp::Mat<nx, nx, Scalar> HN;
     M::terminal_residual(x[M::N].data(), p[M::N].data(), rN.data(), JrN.data());
     M::terminal_weights(p[M::N].data(), wN.data());
     cN = (wN.array() * rN.array()).matrix();

@@ -26,6 +26,7 @@ namespace ocpgen::nlp {
 template <OcpModel M>
 struct OcpNlp {
   using Model = M;
+  using Scalar = scalar_t<M>;
   static constexpr int N = M::N, nx = M::nx, nu = M::nu, np = M::np, nh = M::nh, nhN = M::nhN;
   static constexpr qp::Dims dims = qp_dims<M>;
   using State = typename Iterate<M>::State;
@@ -34,8 +35,8 @@ struct OcpNlp {
 
   Iterate<M> iterate;
   // Path-row values at the last linearisation point: k = 0..N-1, and at N.
-  std::array<std::array<double, nh>, N> h{};
-  std::array<double, nhN> hN{};
+  std::array<std::array<Scalar, nh>, N> h{};
+  std::array<Scalar, nhN> hN{};
   // The trial point of a line search (the SQP's): the iterate plus a fraction of the QP's step.
   struct TrialPoint {
     typename Iterate<M>::States x;
@@ -60,7 +61,7 @@ struct OcpNlp {
 
   // The QP at the iterate with the Hessian `mode` asks for (the path rows' curvature where it is
   // not Gauss-Newton; the rest of an exact Hessian is the SQP's, model_curvature.hpp).
-  Status linearise(HessianMode mode, double regularisation, QpCounters& counters) noexcept;
+  Status linearise(HessianMode mode, Scalar regularisation, QpCounters& counters) noexcept;
   // The QP for the measured state x0 (embedded as the fixed x_0); a step that is not finite is a
   // numerical_failure. usable(s): a capped QP still gives a usable step when accept_capped says so.
   Status solve_qp(const State& x0, int max_iterations, bool accept_capped, QpCounters& counters) noexcept;
@@ -72,7 +73,7 @@ struct OcpNlp {
   bool model_defined_at(const State& x0) const noexcept;
   // Max-norm KKT residual of the NLP at the last linearisation with the iterate's multipliers
   // (kkt_residual.hpp; x0 is written into the QP as solve_qp does), or infinity if it is stale.
-  double kkt_residual(const State& x0) noexcept;
+  Scalar kkt_residual(const State& x0) noexcept;
   // The iterate one interval forward; the new last interval starts where the old one ended, with
   // the duplicated control (where that integration fails, x_N is duplicated as well).
   void shift() noexcept;
@@ -88,7 +89,7 @@ struct OcpNlp {
 
 template <OcpModel M>
 OcpNlp<M>::OcpNlp() noexcept {
-  constexpr double inf = std::numeric_limits<double>::infinity();
+  constexpr Scalar inf = std::numeric_limits<Scalar>::infinity();
   // Index data never changes; everything else is written by every linearisation.
   for (int k = 0; k <= N; ++k) {
     for (int i = 0; i < M::nbx; ++i) qp.idxbx[k](i) = M::idxbx[i];
@@ -112,7 +113,7 @@ OcpNlp<M>::OcpNlp() noexcept {
 }
 
 template <OcpModel M>
-Status OcpNlp<M>::linearise(HessianMode mode, double regularisation, QpCounters& counters) noexcept {
+Status OcpNlp<M>::linearise(HessianMode mode, scalar_t<M> regularisation, QpCounters& counters) noexcept {
   state.iterate_moved();
   ++state.revision;
   const auto& it = iterate;
@@ -123,14 +124,14 @@ Status OcpNlp<M>::linearise(HessianMode mode, double regularisation, QpCounters&
   }
   settle_warm_starts();
   for (int k = 0; k < N; ++k) {
-    const double *x = it.x[k].data(), *u = it.u[k].data(), *p = it.p[k].data();
+    const Scalar *x = it.x[k].data(), *u = it.u[k].data(), *p = it.p[k].data();
     const Status s = integrator.integrate(warm[k], x, u, p, qp.b[k].data(), qp.A[k].data(), qp.B[k].data());
     if (s != Status::success) return s;
     for (int i = 0; i < nx; ++i) qp.b[k](i) -= it.x[k + 1][i];
     const bool cost_finite = stage_cost_blocks<M>(qp, k, x, u, p, regularisation, workspace.jacobian);
     if (!stage_constraint_rows<M>(qp, k, x, u, p, h[k]) || !cost_finite) return Status::numerical_failure;
   }
-  const double *xN = it.x[N].data(), *pN = it.p[N].data();
+  const Scalar *xN = it.x[N].data(), *pN = it.p[N].data();
   const bool cost_finite = terminal_cost_blocks<M>(qp, xN, pN, regularisation, workspace.jacobian);
   if (!terminal_constraint_rows<M>(qp, xN, pN, hN) || !cost_finite) return Status::numerical_failure;
   state.qp = QpState::gauss_newton;
@@ -172,8 +173,8 @@ bool OcpNlp<M>::model_defined_at(const State& x0) const noexcept {
 }
 
 template <OcpModel M>
-double OcpNlp<M>::kkt_residual(const State& x0) noexcept {
-  if (!state.prepared()) return std::numeric_limits<double>::infinity();
+scalar_t<M> OcpNlp<M>::kkt_residual(const State& x0) noexcept {
+  if (!state.prepared()) return std::numeric_limits<Scalar>::infinity();
   return nlp::kkt_residual(qp, iterate.multipliers, x0.data(), iterate.x[0].data());
 }
 

@@ -20,6 +20,9 @@
 
 namespace ocpgen::qp {
 
+// The floating-point type of every QP object and solver of one Dims (docs/precision.md).
+enum class Precision : unsigned char { double_, float_ };
+
 // Structural type, so that it can be a template parameter: OcpQp<Dims{20, 22, 4, ...}>.
 struct Dims {
   int N;    // horizon (number of intervals)
@@ -31,18 +34,27 @@ struct Dims {
   int ngN;  // general rows at stage N
   int ns;   // soft general rows per stage k < N
   int nsN;  // soft general rows at stage N
+  Precision precision = Precision::double_;
 };
 
-template <int rows, int cols>
-using Mat = Eigen::Matrix<double, rows, cols>;
-template <int rows>
-using Vec = Eigen::Matrix<double, rows, 1>;
+template <Dims dm>
+using scalar_of = std::conditional_t<dm.precision == Precision::float_, float, double>;
+
+template <int rows, int cols, class Scalar = double>
+using Mat = Eigen::Matrix<Scalar, rows, cols>;
+template <int rows, class Scalar = double>
+using Vec = Eigen::Matrix<Scalar, rows, 1>;
 template <int rows>
 using IdxVec = Eigen::Matrix<int, rows, 1>;
 
 template <Dims dm>
 struct OcpQp {
   static constexpr Dims dims = dm;
+  using Scalar = scalar_of<dm>;
+  template <int rows, int cols>
+  using Mat = qp::Mat<rows, cols, Scalar>;
+  template <int rows>
+  using Vec = qp::Vec<rows, Scalar>;
   static_assert(dm.N >= 1 && dm.nx >= 1 && dm.nu >= 1, "OcpQp needs N, nx, nu >= 1");
   static_assert(dm.ns <= dm.ng && dm.nsN <= dm.ngN, "soft rows are a subset of the general rows");
 
@@ -95,6 +107,9 @@ struct OcpQp {
 template <Dims dm>
 struct OcpQpSolution {
   static constexpr Dims dims = dm;
+  using Scalar = scalar_of<dm>;
+  template <int rows>
+  using Vec = qp::Vec<rows, Scalar>;
   std::array<Vec<dm.nx>, dm.N + 1> x;
   std::array<Vec<dm.nu>, dm.N> u;
   std::array<Vec<dm.nx>, dm.N> pi;  // multiplier of x_{k+1} = A_k x_k + B_k u_k + b_k
@@ -114,7 +129,7 @@ struct OcpQpSolution {
   Vec<dm.nsN> suN;
   Vec<dm.nsN> lam_slN;
   Vec<dm.nsN> lam_suN;
-  double objective = 0.0;  // QP objective at (x, u, sl, su), stage-0 terms in x0 included
+  Scalar objective = 0;  // QP objective at (x, u, sl, su), stage-0 terms in x0 included
 };
 
 // The field visitor: for_each_field(qp, f) calls f(FieldTag, field) for every Eigen object of an

@@ -19,6 +19,7 @@
 
 namespace ocpgen::qp {
 
+// In double whatever the QP's scalar: a measure for reports and stopping tests.
 struct KktResidual {
   double stationarity = 0.0, equality = 0.0, inequality = 0.0, complementarity = 0.0;
   double max() const noexcept {
@@ -58,18 +59,19 @@ int soft_slot(const Idx& idxs, int i) noexcept {
 // su, lam_sl, lam_su), each as references to one stage.
 template <class C, class G, class L>
 void general_rows(KktResidual& r, const C& c, const G& g, const L& l) noexcept {
-  constexpr double inf = std::numeric_limits<double>::infinity();
+  using Scalar = typename C::Scalar;
+  constexpr Scalar inf = std::numeric_limits<Scalar>::infinity();
   for (int i = 0; i < c.size(); ++i) {
     const int j = soft_slot(g.idxs, i);
-    const double sl = j >= 0 ? l.sl(j) : 0.0, su = j >= 0 ? l.su(j) : 0.0;
+    const Scalar sl = j >= 0 ? l.sl(j) : Scalar(0), su = j >= 0 ? l.su(j) : Scalar(0);
     kkt_row(r, g.lg(i) - sl - c(i), g.ug(i) + su - c(i), l.lam_lg(i), l.lam_ug(i));
     if (j < 0) continue;
     if (std::isfinite(g.lg(i)))
       raise(r.stationarity, g.Zl(j) * sl + g.zl(j) - l.lam_lg(i) - l.lam_sl(j));
     if (std::isfinite(g.ug(i)))
       raise(r.stationarity, g.Zu(j) * su + g.zu(j) - l.lam_ug(i) - l.lam_su(j));
-    kkt_row(r, -sl, inf, l.lam_sl(j), 0.0);
-    kkt_row(r, -su, inf, l.lam_su(j), 0.0);
+    kkt_row(r, -sl, inf, l.lam_sl(j), 0);
+    kkt_row(r, -su, inf, l.lam_su(j), 0);
   }
 }
 
@@ -119,23 +121,24 @@ auto row_duals(const A& lam_lg, const A& lam_ug, const C& sl, const C& su, const
 template <Dims dm>
 void stage_residual(KktResidual& r, const OcpQp<dm>& qp, const OcpQpSolution<dm>& s,
                     int k) noexcept {
+  using Scalar = scalar_of<dm>;
   const auto& x = s.x[k];
   const auto& u = s.u[k];
   raise_all(r.equality, (qp.A[k] * x + qp.B[k] * u + qp.b[k] - s.x[k + 1]).eval());
-  const Vec<dm.ng> dual = s.lam_ug[k] - s.lam_lg[k];
-  Vec<dm.nu> gu = qp.R[k] * u + qp.S[k] * x + qp.r[k] + qp.B[k].transpose() * s.pi[k];
+  const Vec<dm.ng, Scalar> dual = s.lam_ug[k] - s.lam_lg[k];
+  Vec<dm.nu, Scalar> gu = qp.R[k] * u + qp.S[k] * x + qp.r[k] + qp.B[k].transpose() * s.pi[k];
   if constexpr (dm.ng > 0) gu.noalias() += qp.D[k].transpose() * dual;
   box_rows(r, u, qp.idxbu[k], qp.lbu[k], qp.ubu[k], s.lam_lbu[k], s.lam_ubu[k], gu);
   raise_all(r.stationarity, gu);
   if (k > 0) {
-    Vec<dm.nx> gx = qp.Q[k] * x + qp.S[k].transpose() * u + qp.q[k] +
+    Vec<dm.nx, Scalar> gx = qp.Q[k] * x + qp.S[k].transpose() * u + qp.q[k] +
                     qp.A[k].transpose() * s.pi[k] - s.pi[k - 1];
     if constexpr (dm.ng > 0) gx.noalias() += qp.C[k].transpose() * dual;
     box_rows(r, x, qp.idxbx[k], qp.lbx[k], qp.ubx[k], s.lam_lbx[k], s.lam_ubx[k], gx);
     raise_all(r.stationarity, gx);
   }
   if constexpr (dm.ng > 0) {
-    const Vec<dm.ng> c = qp.C[k] * x + qp.D[k] * u;
+    const Vec<dm.ng, Scalar> c = qp.C[k] * x + qp.D[k] * u;
     general_rows(r, c,
                  row_data(qp.lg[k], qp.ug[k], qp.idxs[k], qp.Zl[k], qp.Zu[k], qp.zl[k], qp.zu[k]),
                  row_duals(s.lam_lg[k], s.lam_ug[k], s.sl[k], s.su[k], s.lam_sl[k], s.lam_su[k]));
@@ -144,14 +147,15 @@ void stage_residual(KktResidual& r, const OcpQp<dm>& qp, const OcpQpSolution<dm>
 
 template <Dims dm>
 void terminal_residual(KktResidual& r, const OcpQp<dm>& qp, const OcpQpSolution<dm>& s) noexcept {
+  using Scalar = scalar_of<dm>;
   constexpr int N = dm.N;
   const auto& x = s.x[N];
-  Vec<dm.nx> gx = qp.Q[N] * x + qp.q[N] - s.pi[N - 1];
+  Vec<dm.nx, Scalar> gx = qp.Q[N] * x + qp.q[N] - s.pi[N - 1];
   if constexpr (dm.ngN > 0) gx.noalias() += qp.CN.transpose() * (s.lam_ugN - s.lam_lgN);
   box_rows(r, x, qp.idxbx[N], qp.lbx[N], qp.ubx[N], s.lam_lbx[N], s.lam_ubx[N], gx);
   raise_all(r.stationarity, gx);
   if constexpr (dm.ngN > 0) {
-    const Vec<dm.ngN> c = qp.CN * x;
+    const Vec<dm.ngN, Scalar> c = qp.CN * x;
     general_rows(r, c, row_data(qp.lgN, qp.ugN, qp.idxsN, qp.ZlN, qp.ZuN, qp.zlN, qp.zuN),
                  row_duals(s.lam_lgN, s.lam_ugN, s.slN, s.suN, s.lam_slN, s.lam_suN));
   }

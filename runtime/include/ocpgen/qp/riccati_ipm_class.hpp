@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 #include "ocpgen/linalg/fixed_gemm.hpp"
 #include "ocpgen/linalg/packed_symmetric.hpp"
@@ -48,6 +49,21 @@ struct IpmOptions {
   // the multipliers prove that no feasible point lies within this many times the size of the
   // problem (largest |x0|, |b|, finite bound, iterate entry; at least 1). 0 disables the test.
   double infeasibility_radius = 1e6;
+
+  // The defaults of a solver in Scalar. In float the dynamics and inequality residuals reach 1e-5
+  // (their tolerances are 1e-4), but the stationarity residual grows again once the barrier
+  // weights lam / t pass about 1 / sqrt(epsilon) (the Riccati factors lose the digits; measured on
+  // the aircraft's RTI QPs of tests/qp/data): the float solver stops at 1e-2 in stationarity
+  // (relative, as tol_stat) and complementarity, before that point (docs/precision.md).
+  template <class Scalar>
+  static constexpr IpmOptions defaults() noexcept {
+    IpmOptions o;
+    if constexpr (std::is_same_v<Scalar, float>) {
+      o.tol_eq = o.tol_ineq = 1e-4;
+      o.tol_stat = o.tol_comp = 1e-2;
+    }
+    return o;
+  }
 };
 
 struct IpmStats {
@@ -65,6 +81,11 @@ struct IpmStats {
 template <Dims dm>
 class RiccatiIpm {
  public:
+  using Scalar = scalar_of<dm>;
+  template <int rows, int cols>
+  using Mat = qp::Mat<rows, cols, Scalar>;
+  template <int rows>
+  using Vec = qp::Vec<rows, Scalar>;
   static constexpr int N = dm.N, nx = dm.nx, nu = dm.nu;
   static constexpr int nc = dm.nbx + dm.nbu + dm.ng;  // stacked rows of a stage k < N
   static constexpr int ncN = dm.nbx + dm.ngN;         // stacked rows of stage N
@@ -98,22 +119,22 @@ class RiccatiIpm {
   static constexpr int nj = nx + dm.ng;  // rows of J = [B A; D C]: dynamics, then general rows
   using VecJ = Vec<nj>;
 
-  static SlackWeights<dm.ns> slack_weights(const OcpQp<dm>& qp, int k) noexcept {
+  static SlackWeights<dm.ns, Scalar> slack_weights(const OcpQp<dm>& qp, int k) noexcept {
     return {qp.Zl[k], qp.Zu[k], qp.zl[k], qp.zu[k]};
   }
-  static SlackWeights<dm.nsN> terminal_slack_weights(const OcpQp<dm>& qp) noexcept {
+  static SlackWeights<dm.nsN, Scalar> terminal_slack_weights(const OcpQp<dm>& qp) noexcept {
     return {qp.ZlN, qp.ZuN, qp.zlN, qp.zuN};
   }
-  void linearise(const OcpQp<dm>& qp, double sigma_mu, bool corrector) noexcept;
+  void linearise(const OcpQp<dm>& qp, Scalar sigma_mu, bool corrector) noexcept;
   static bool data_finite(const OcpQp<dm>& qp) noexcept;
   static void make_safe(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexcept;
   void clear_workspace() noexcept;
   bool load(const OcpQp<dm>& qp) noexcept;
-  double linear_cost_scale(const OcpQp<dm>& qp) const noexcept;
+  Scalar linear_cost_scale(const OcpQp<dm>& qp) const noexcept;
   void start(const OcpQp<dm>& qp, const OcpQpSolution<dm>& sol) noexcept;
   static VecJ stage_product(const OcpQp<dm>& qp, int k, const VecU& u, const VecX& x) noexcept;
   // [B A; D C]' y into the u rows (0..nu-1) and x rows (from xo) of out, for y = [y_dyn; y_g]
-  static void jacobian_transposed(const OcpQp<dm>& qp, int k, const double* y_dyn, const double* y_g,
+  static void jacobian_transposed(const OcpQp<dm>& qp, int k, const Scalar* y_dyn, const Scalar* y_g,
                                   Vec<nzp>& out) noexcept;
   VecC stage_rows(const OcpQp<dm>& qp, int k, const VecX& x, const VecU& u,
                   const VecJ& Jz) const noexcept;
@@ -133,19 +154,19 @@ class RiccatiIpm {
   void terminal_cost_matrix(const OcpQp<dm>& qp) noexcept;
   bool factorise(const OcpQp<dm>& qp) noexcept;
   void solve_newton(const OcpQp<dm>& qp) noexcept;
-  double max_step() const noexcept;
-  double complementarity_after(double alpha) const noexcept;
+  Scalar max_step() const noexcept;
+  Scalar complementarity_after(Scalar alpha) const noexcept;
   bool step_finite() const noexcept;
-  void take_step(double alpha) noexcept;
+  void take_step(Scalar alpha) noexcept;
   bool converged() const noexcept;
   bool predictor_corrector(const OcpQp<dm>& qp) noexcept;
   void export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) const noexcept;
 
-  IpmOptions options_;
+  IpmOptions options_ = IpmOptions::defaults<Scalar>();
   IpmStats stats_;
-  double n_ineq_ = 0.0;
-  double data_size_ = 1.0;         // max(1, |x0|, |b|, finite bounds), set by load
-  double ray_residual_ = 0.0;      // l1 norm of J' y in (u, x) at the iterate (evaluate_residuals)
+  Scalar n_ineq_ = 0.0;
+  Scalar data_size_ = 1.0;         // max(1, |x0|, |b|, finite bounds), set by load
+  Scalar ray_residual_ = 0.0;      // l1 norm of J' y in (u, x) at the iterate (evaluate_residuals)
   // Nothing of the QP is copied per stage: the products read A, B, C, D, Q, S, R in place. Only
   // the Riccati step of one stage at a time stacks its data in z = [u; x], rows in the layout of
   // nzp (x from row xo, the other rows zero), for the register-blocked product
@@ -159,8 +180,8 @@ class RiccatiIpm {
   std::array<VecX, N + 1> x_;
   std::array<VecU, N> u_;
   std::array<VecX, N> pi_;
-  std::array<StageInequalities<nc, dm.ns>, N> ineq_;
-  StageInequalities<ncN, dm.nsN> ineqN_;
+  std::array<StageInequalities<nc, dm.ns, Scalar>, N> ineq_;
+  StageInequalities<ncN, dm.nsN, Scalar> ineqN_;
   // Newton system: dynamics residual e = x_{k+1} - A x - B u - b, cost gradient at the iterate
   // (f0, once per iteration), Riccati factors
   std::array<VecX, N> e_;
@@ -169,7 +190,7 @@ class RiccatiIpm {
   // Riccati cost matrices: P_{k+1} of stage k packed, the one the factorisation is on in full
   // (rows padded to nxp) and P_{k+1} e_k, the backward sweep's only use of P, formed by the
   // factorisation (e does not change between predictor and corrector)
-  std::array<linalg::PackedSymmetric<nx>, N> Pnext_;
+  std::array<linalg::PackedSymmetric<nx, Scalar>, N> Pnext_;
   Mat<nxp, nx> Pw_;
   std::array<VecX, N> Pe_;
   std::array<VecX, N + 1> p_;

@@ -20,9 +20,9 @@
 namespace ocpgen::qp {
 
 // The soft-row weights of one stage (the QP's Zl, Zu, zl, zu), read in place.
-template <int ns>
+template <int ns, class Scalar = double>
 struct SlackWeights {
-  using VecS = Eigen::Matrix<double, ns, 1>;
+  using VecS = Eigen::Matrix<Scalar, ns, 1>;
   const VecS& Zl;
   const VecS& Zu;
   const VecS& zl;
@@ -35,11 +35,11 @@ struct SlackWeights {
 // and (rc + lam rg) / t of the soft rows are formed again where recover reads them, by the same
 // operations: without FMA the results are those of keeping them (with FMA the compiler may fuse
 // a product it no longer stores, a rounding-level difference).
-template <int nc, int ns>
+template <int nc, int ns, class Scalar = double>
 struct StageInequalities {
-  using VecC = Eigen::Matrix<double, nc, 1>;
-  using VecS = Eigen::Matrix<double, ns, 1>;
-  using Weights = SlackWeights<ns>;
+  using VecC = Eigen::Matrix<Scalar, nc, 1>;
+  using VecS = Eigen::Matrix<Scalar, ns, 1>;
+  using Weights = SlackWeights<ns, Scalar>;
 
   // data: finite stand-ins for the bounds (0 where absent), masks (1 = side present)
   VecC lb, ub, ml, mu;
@@ -69,12 +69,12 @@ struct StageInequalities {
             const Idx& idxs) noexcept {
     bool consistent = true;
     for (int i = 0; i < nc; ++i) {
-      const bool has_l = present(i) != 0.0 && std::isfinite(lower(i));
-      const bool has_u = present(i) != 0.0 && std::isfinite(upper(i));
-      ml(i) = has_l ? 1.0 : 0.0;
-      mu(i) = has_u ? 1.0 : 0.0;
-      lb(i) = has_l ? lower(i) : 0.0;
-      ub(i) = has_u ? upper(i) : 0.0;
+      const bool has_l = present(i) != 0 && std::isfinite(lower(i));
+      const bool has_u = present(i) != 0 && std::isfinite(upper(i));
+      ml(i) = has_l ? Scalar(1) : Scalar(0);
+      mu(i) = has_u ? Scalar(1) : Scalar(0);
+      lb(i) = has_l ? lower(i) : Scalar(0);
+      ub(i) = has_u ? upper(i) : Scalar(0);
     }
     for (int j = 0; j < ns; ++j) {
       row(j) = soft_offset + idxs(j);
@@ -84,7 +84,7 @@ struct StageInequalities {
     for (int i = 0; i < nc; ++i) {
       bool soft = false;
       for (int j = 0; j < ns; ++j) soft = soft || row(j) == i;
-      if (!soft && ml(i) * mu(i) != 0.0 && lb(i) > ub(i)) consistent = false;
+      if (!soft && ml(i) * mu(i) != 0 && lb(i) > ub(i)) consistent = false;
     }
     return consistent;
   }
@@ -100,18 +100,18 @@ struct StageInequalities {
       v->setZero();
   }
 
-  double count() const noexcept { return ml.sum() + mu.sum() + msl.sum() + msu.sum(); }
+  Scalar count() const noexcept { return ml.sum() + mu.sum() + msl.sum() + msu.sum(); }
 
   // Cold start: slacks t at least 1 (or the current distance to the bound), lam = mu0 / t.
-  void cold_start(const VecC& c, double mu0) noexcept {
+  void cold_start(const VecC& c, Scalar mu0) noexcept {
     sl = VecS::Ones();
     su = VecS::Ones();
     lamsl = mu0 * VecS::Ones();
     lamsu = lamsl;
     VecC sls = scatter(msl.cwiseProduct(sl)), sus = scatter(msu.cwiseProduct(su));
     for (int i = 0; i < nc; ++i) {
-      tl(i) = std::max(c(i) - lb(i) + sls(i), 1.0);
-      tu(i) = std::max(ub(i) - c(i) + sus(i), 1.0);
+      tl(i) = std::max(c(i) - lb(i) + sls(i), Scalar(1));
+      tu(i) = std::max(ub(i) - c(i) + sus(i), Scalar(1));
       laml(i) = ml(i) * mu0 / tl(i);
       lamu(i) = mu(i) * mu0 / tu(i);
     }
@@ -120,7 +120,7 @@ struct StageInequalities {
   // Warm start from a previous solution: every positive quantity floored at `floor`.
   template <class L, class U, class SL, class SU, class LSL, class LSU>
   void warm_start(const VecC& c, const L& lam_l, const U& lam_u, const SL& sl_, const SU& su_,
-                  const LSL& lam_sl, const LSU& lam_su, double floor) noexcept {
+                  const LSL& lam_sl, const LSU& lam_su, Scalar floor) noexcept {
     for (int j = 0; j < ns; ++j) {
       sl(j) = std::max(sl_(j), floor);
       su(j) = std::max(su_(j), floor);
@@ -147,52 +147,52 @@ struct StageInequalities {
     }
   }
 
-  double complementarity_sum() const noexcept {
+  Scalar complementarity_sum() const noexcept {
     return ml.dot(laml.cwiseProduct(tl)) + mu.dot(lamu.cwiseProduct(tu)) +
            msl.dot(lamsl.cwiseProduct(sl)) + msu.dot(lamsu.cwiseProduct(su));
   }
-  double complementarity_max() const noexcept {
+  Scalar complementarity_max() const noexcept {
     return std::max(max_abs(ml.cwiseProduct(laml).cwiseProduct(tl)) ,
                     std::max(max_abs(mu.cwiseProduct(lamu).cwiseProduct(tu)),
                              std::max(max_abs(msl.cwiseProduct(lamsl).cwiseProduct(sl)),
                                       max_abs(msu.cwiseProduct(lamsu).cwiseProduct(su)))));
   }
-  double primal_residual_max() const noexcept { return std::max(max_abs(rgl), max_abs(rgu)); }
-  double slack_stationarity_max() const noexcept { return std::max(max_abs(rsl), max_abs(rsu)); }
-  double dual_max() const noexcept {
+  Scalar primal_residual_max() const noexcept { return std::max(max_abs(rgl), max_abs(rgu)); }
+  Scalar slack_stationarity_max() const noexcept { return std::max(max_abs(rsl), max_abs(rsu)); }
+  Scalar dual_max() const noexcept {
     return std::max(std::max(max_abs(laml), max_abs(lamu)),
                     std::max(max_abs(lamsl), max_abs(lamsu)));
   }
 
-  double dual_sum() const noexcept {
+  Scalar dual_sum() const noexcept {
     return ml.dot(laml) + mu.dot(lamu) + msl.dot(lamsl) + msu.dot(lamsu);
   }
 
   // Terms of the primal infeasibility certificate (see RiccatiIpm::infeasibility_certified) for
   // the multipliers as they stand: lam_l' lb - lam_u' ub, the constant part of the Lagrangian ...
-  double ray_value() const noexcept {
+  Scalar ray_value() const noexcept {
     return ml.dot(laml.cwiseProduct(lb)) - mu.dot(lamu.cwiseProduct(ub));
   }
   // ... and the l1 norm of its gradient in the soft slacks: -(lam_l[row] + lam_sl) for sl (and the
   // same for su). Both multipliers are >= 0, so soft rows can only spoil a certificate, never make
   // one: a softened row is always satisfiable.
-  double slack_ray_residual() const noexcept {
-    double r = 0.0;
+  Scalar slack_ray_residual() const noexcept {
+    Scalar r = 0.0;
     for (int j = 0; j < ns; ++j)
       r += msl(j) * std::abs(laml(row(j)) + lamsl(j)) + msu(j) * std::abs(lamu(row(j)) + lamsu(j));
     return r;
   }
-  double bound_max() const noexcept {
+  Scalar bound_max() const noexcept {
     return std::max(max_abs(ml.cwiseProduct(lb)), max_abs(mu.cwiseProduct(ub)));
   }
-  double slack_max() const noexcept {
+  Scalar slack_max() const noexcept {
     return std::max(max_abs(reported_sl()), max_abs(reported_su()));
   }
 
   // Builds w and gamma for target complementarity sigma_mu; with `corrector`, adds Mehrotra's
   // second-order term dt .* dlam of the predictor's step, still held (Mehrotra 1992; Nocedal &
   // Wright eq. 14.35). The predictor never reads it (0 * a stale inf would be NaN).
-  void linearise(double sigma_mu, bool corrector, const Weights& wt) noexcept {
+  void linearise(Scalar sigma_mu, bool corrector, const Weights& wt) noexcept {
     rcl = ml.cwiseProduct(laml.cwiseProduct(tl) - VecC::Constant(sigma_mu));
     rcu = mu.cwiseProduct(lamu.cwiseProduct(tu) - VecC::Constant(sigma_mu));
     rcsl = msl.cwiseProduct(lamsl.cwiseProduct(sl) - VecS::Constant(sigma_mu));
@@ -219,8 +219,8 @@ struct StageInequalities {
     for (int j = 0; j < ns; ++j) {
       const int i = row(j);
       // soft slack elimination: d sl = -(rsl + rhol + rhosl + Wl dc) / (Zl + Wl + Wsl)
-      idl(j) = 1.0 / (wt.Zl(j) + Wl(i) + Wsl(j) + (1.0 - msl(j)));
-      idu(j) = 1.0 / (wt.Zu(j) + Wu(i) + Wsu(j) + (1.0 - msu(j)));
+      idl(j) = Scalar(1) / (wt.Zl(j) + Wl(i) + Wsl(j) + (1 - msl(j)));
+      idu(j) = Scalar(1) / (wt.Zu(j) + Wu(i) + Wsu(j) + (1 - msu(j)));
       hl(i) -= msl(j) * Wl(i) * (rsl(j) + rhol(i) + rhosl(j)) * idl(j);
       hu(i) -= msu(j) * Wu(i) * (rsu(j) + rhou(i) + rhosu(j)) * idu(j);
       wl(i) -= msl(j) * Wl(i) * Wl(i) * idl(j);
@@ -234,9 +234,9 @@ struct StageInequalities {
   void recover(const VecC& dc) noexcept {
     for (int j = 0; j < ns; ++j) {
       const int i = row(j);
-      const double Wl = ml(i) * (laml(i) * itl(i)), Wu = mu(i) * (lamu(i) * itu(i));
-      const double rhol = (rcl(i) + laml(i) * rgl(i)) * itl(i);
-      const double rhou = (rcu(i) + lamu(i) * rgu(i)) * itu(i);
+      const Scalar Wl = ml(i) * (laml(i) * itl(i)), Wu = mu(i) * (lamu(i) * itu(i));
+      const Scalar rhol = (rcl(i) + laml(i) * rgl(i)) * itl(i);
+      const Scalar rhou = (rcu(i) + lamu(i) * rgu(i)) * itu(i);
       dsl(j) = -msl(j) * (rsl(j) + rhol + rcsl(j) * isl(j) + Wl * dc(i)) * idl(j);
       dsu(j) = -msu(j) * (rsu(j) + rhou + rcsu(j) * isu(j) - Wu * dc(i)) * idu(j);
     }
@@ -249,7 +249,7 @@ struct StageInequalities {
   }
 
   // Largest alpha <= a_max keeping every t, lam, s positive (masked entries have zero steps).
-  double max_step(double a) const noexcept {
+  Scalar max_step(Scalar a) const noexcept {
     a = ratio(tl, dtl, a);
     a = ratio(tu, dtu, a);
     a = ratio(laml, dlaml, a);
@@ -260,7 +260,7 @@ struct StageInequalities {
     return ratio(lamsu, dlamsu, a);
   }
 
-  double complementarity_after(double a) const noexcept {
+  Scalar complementarity_after(Scalar a) const noexcept {
     return ml.dot((tl + a * dtl).cwiseProduct(laml + a * dlaml)) +
            mu.dot((tu + a * dtu).cwiseProduct(lamu + a * dlamu)) +
            msl.dot((sl + a * dsl).cwiseProduct(lamsl + a * dlamsl)) +
@@ -268,11 +268,11 @@ struct StageInequalities {
   }
 
   // Sum of every step component: NaN or +-inf as soon as one component is (see step_finite).
-  double step_sum() const noexcept {
+  Scalar step_sum() const noexcept {
     return (dtl + dtu + dlaml + dlamu).sum() + (dsl + dsu + dlamsl + dlamsu).sum();
   }
 
-  void take_step(double a) noexcept {
+  void take_step(Scalar a) noexcept {
     tl += a * dtl;
     tu += a * dtu;
     laml += a * dlaml;
@@ -287,10 +287,10 @@ struct StageInequalities {
   VecS reported_sl() const noexcept { return msl.cwiseProduct(sl); }
   VecS reported_su() const noexcept { return msu.cwiseProduct(su); }
 
-  double slack_cost(const Weights& wt) const noexcept {
+  Scalar slack_cost(const Weights& wt) const noexcept {
     const VecS s_l = reported_sl(), s_u = reported_su();
-    return 0.5 * s_l.dot(wt.Zl.cwiseProduct(s_l)) + wt.zl.dot(s_l) +
-           0.5 * s_u.dot(wt.Zu.cwiseProduct(s_u)) + wt.zu.dot(s_u);
+    return Scalar(0.5) * s_l.dot(wt.Zl.cwiseProduct(s_l)) + wt.zl.dot(s_l) +
+           Scalar(0.5) * s_u.dot(wt.Zu.cwiseProduct(s_u)) + wt.zu.dot(s_u);
   }
 
  private:
@@ -300,8 +300,8 @@ struct StageInequalities {
     return out;
   }
   template <class V>
-  static double max_abs(const V& v) noexcept {
-    return v.size() == 0 ? 0.0 : v.cwiseAbs().maxCoeff();
+  static Scalar max_abs(const V& v) noexcept {
+    return v.size() == 0 ? Scalar(0) : v.cwiseAbs().maxCoeff();
   }
   // Largest alpha <= a with v + alpha dv > 0 for v > 0: 1 / max(-dv / v) when that largest rate
   // is positive, as one vectorised division and max-reduction (a running minimum of -v / dv over
@@ -309,11 +309,11 @@ struct StageInequalities {
   // stage). Masked entries have dv = 0 and may have v = 0: the floor on v turns 0 / 0 into 0.
   // The steps are finite here (RiccatiIpm::step_finite runs first).
   template <class V>
-  static double ratio(const V& v, const V& dv, double a) noexcept {
+  static Scalar ratio(const V& v, const V& dv, Scalar a) noexcept {
     if constexpr (V::SizeAtCompileTime == 0) return a;
     else {
-      const double m = (-dv.array() / v.array().max(std::numeric_limits<double>::min())).maxCoeff();
-      return m * a > 1.0 ? 1.0 / m : a;
+      const Scalar m = (-dv.array() / v.array().max(std::numeric_limits<Scalar>::min())).maxCoeff();
+      return m * a > 1 ? Scalar(1) / m : a;
     }
   }
 };

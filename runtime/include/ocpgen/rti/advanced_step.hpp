@@ -24,9 +24,10 @@ template <OcpModel M>
 class AdvancedStep {
  public:
   using Nlp = nlp::OcpNlp<M>;
+  using Scalar = scalar_t<M>;
   static constexpr int nx = M::nx, nu = M::nu;
   using State = typename Nlp::State;
-  using Control = std::array<double, nu>;
+  using Control = std::array<Scalar, nu>;
 
   // The last feedback's measured state and returned control: where the next prediction starts.
   void applied(const State& x0, const Control& u0) noexcept {
@@ -63,7 +64,7 @@ class AdvancedStep {
   // the prediction; counted in stats either way.
   bool answers(const Nlp& nlp, const State& x0, double max_deviation, RtiStats& stats) const noexcept {
     const bool ready = usable_ && nlp.state.prepared() && nlp.state.revision == revision_;
-    stats.prediction_deviation = ready ? deviation(x0) : std::numeric_limits<double>::infinity();
+    stats.prediction_deviation = ready ? deviation(x0) : std::numeric_limits<Scalar>::infinity();
     const bool near = ready && stats.prediction_deviation <= max_deviation;
     ++(near ? stats.predictor_feedbacks : stats.predictor_fallbacks);
     return near;
@@ -73,8 +74,8 @@ class AdvancedStep {
   // (the share of its range it moved: an actuator state that lags its command by 0.25 deg of
   // +-30 deg is well within the linear range), else max(1, |x_pred_i|) (relative for large
   // entries such as positions and speeds, absolute for unit vectors, rates and angles).
-  double deviation(const State& x0) const noexcept {
-    double d = 0.0;
+  Scalar deviation(const State& x0) const noexcept {
+    Scalar d = 0;
     for (int i = 0; i < nx; ++i) d = std::max(d, std::abs(x0[i] - x_pred_[i]) * inverse_scale_[i]);
     return d;
   }
@@ -82,27 +83,27 @@ class AdvancedStep {
   // u_0 (the QP's first control, already in the iterate) moved by K_0 (x0 - x_pred), then the
   // controls clipped into their bounds (the QP's own are inside them already).
   void correct_first_control(nlp::Iterate<M>& it, const State& x0) const noexcept {
-    qp::Vec<nx> dx;
+    qp::Vec<nx, Scalar> dx;
     for (int i = 0; i < nx; ++i) dx(i) = x0[i] - x_pred_[i];
-    const qp::Vec<nu> du = K0_ * dx;
+    const qp::Vec<nu, Scalar> du = K0_ * dx;
     for (int i = 0; i < nu; ++i) it.u[0][i] += du(i);
     it.clamp_controls_to_bounds();
   }
 
  private:
-  void set_scale(const double* p0) noexcept {
-    for (int i = 0; i < nx; ++i) inverse_scale_[i] = 1.0 / std::max(1.0, std::abs(x_pred_[i]));
-    std::array<double, M::nbx> lb{}, ub{};
+  void set_scale(const Scalar* p0) noexcept {
+    for (int i = 0; i < nx; ++i) inverse_scale_[i] = Scalar(1) / std::max(Scalar(1), std::abs(x_pred_[i]));
+    std::array<Scalar, M::nbx> lb{}, ub{};
     M::state_bounds(p0, lb.data(), ub.data());
     for (int i = 0; i < M::nbx; ++i) {
-      const double width = ub[i] - lb[i];
-      if (std::isfinite(width) && width > 0.0) inverse_scale_[M::idxbx[i]] = 1.0 / width;
+      const Scalar width = ub[i] - lb[i];
+      if (std::isfinite(width) && width > 0) inverse_scale_[M::idxbx[i]] = Scalar(1) / width;
     }
   }
 
   State x_applied_{}, x_pred_{}, inverse_scale_{};
   Control u_applied_{};
-  qp::Mat<nu, nx> K0_ = qp::Mat<nu, nx>::Zero();
+  qp::Mat<nu, nx, Scalar> K0_ = qp::Mat<nu, nx, Scalar>::Zero();
   Status qp_status_ = Status::success;
   std::uint32_t revision_ = 0;
   bool have_applied_ = false, usable_ = false;

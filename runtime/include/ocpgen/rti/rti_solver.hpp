@@ -26,12 +26,13 @@ class RtiSolver {
  public:
   using Model = M;
   using Nlp = nlp::OcpNlp<M>;
+  using Scalar = scalar_t<M>;
   static constexpr int N = M::N, nx = M::nx, nu = M::nu, np = M::np;
   static constexpr int nh = M::nh, nhN = M::nhN;
   static constexpr qp::Dims dims = Nlp::dims;
-  using State = std::array<double, nx>;
-  using Control = std::array<double, nu>;
-  using Parameters = std::array<double, np>;
+  using State = std::array<Scalar, nx>;
+  using Control = std::array<Scalar, nu>;
+  using Parameters = std::array<Scalar, np>;
   using Qp = typename Nlp::Qp;
   using QpSolution = typename Nlp::QpSolution;
 
@@ -50,8 +51,8 @@ class RtiSolver {
   QpSolution& multipliers() noexcept { return nlp_.iterate.multipliers; }
   const QpSolution& multipliers() const noexcept { return nlp_.iterate.multipliers; }
   // Path-constraint values h at the point of the last linearisation: k = 0..N-1, and at N.
-  const std::array<double, nh>& constraint_values(int k) const noexcept { return nlp_.h[k]; }
-  const std::array<double, nhN>& terminal_constraint_values() const noexcept { return nlp_.hN; }
+  const std::array<Scalar, nh>& constraint_values(int k) const noexcept { return nlp_.h[k]; }
+  const std::array<Scalar, nhN>& terminal_constraint_values() const noexcept { return nlp_.hN; }
   // The QP of the last linearisation (x0 as of the last feedback or kkt_residual), for inspection.
   const Qp& qp() const noexcept { return nlp_.qp; }
 
@@ -72,7 +73,7 @@ class RtiSolver {
   // Max-norm KKT residual of the multiple-shooting NLP at the last linearisation's point with
   // the stored multipliers and slacks (stationarity, dynamics and x0 = x_0, inequalities,
   // complementarity), or infinity if that linearisation failed or the iterate moved since.
-  double kkt_residual(const State& x0) noexcept { return nlp_.kkt_residual(x0); }
+  Scalar kkt_residual(const State& x0) noexcept { return nlp_.kkt_residual(x0); }
 
  private:
   Status prepare_for_feedback(const State& x0) noexcept;
@@ -137,7 +138,7 @@ Status RtiSolver<M>::feedback(const State& x0, Control& u0) noexcept {
     if (s == Status::success) s = solve_feedback_qp(x0);
   }
   if (Nlp::usable(s, options_.accept_capped_qp)) {
-    it.point_along_step(nlp_.qp_solution, 1.0, it.x, it.u);
+    it.point_along_step(nlp_.qp_solution, Scalar(1), it.x, it.u);
     if (s != Status::success) it.clamp_controls_to_bounds();
     if (predicted) advanced_.correct_first_control(it, x0);
     it.x[0] = x0;

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "ocpgen/integrators/integrator.hpp"
 #include "ocpgen/integrators/settled.hpp"
@@ -19,13 +20,15 @@
 
 namespace ocpgen::sqp {
 
-// A change of the merit below this fraction of |phi| is rounding: phi sums a few thousand terms.
-inline constexpr double merit_resolution = 1e-12;
+// A change of the merit below this fraction of |phi| is rounding: phi sums a few thousand terms
+// (in float the same multiple of its epsilon, 1e-12 being about 4500 of double's).
+template <class Scalar>
+inline constexpr Scalar merit_resolution = std::is_same_v<Scalar, float> ? Scalar(5e-4) : Scalar(1e-12);
 
 // One interval integrated the way the SQP's NLP says: settled, or the RTI's one warm-started call.
 template <OcpModel M>
-Status integrate_interval(Integrator<M>& integrator, typename Integrator<M>::WarmStart& warm, const double* x,
-                          const double* u, const double* p, double* x_next, bool settle) noexcept {
+Status integrate_interval(Integrator<M>& integrator, typename Integrator<M>::WarmStart& warm, const scalar_t<M>* x,
+                          const scalar_t<M>* u, const scalar_t<M>* p, scalar_t<M>* x_next, bool settle) noexcept {
   return settle ? integrate_settled<M>(integrator, warm, x, u, p, x_next)
                 : integrator.integrate(warm, x, u, p, x_next, nullptr, nullptr);
 }
@@ -33,25 +36,27 @@ Status integrate_interval(Integrator<M>& integrator, typename Integrator<M>::War
 // phi at (x, u) of the NLP `nlp` (its parameters, integrators and warm starts); ok = false if an
 // integration failed.
 template <class Nlp, class X, class U, class State>
-double merit(Nlp& nlp, const X& x, const U& u, const State& x0, double penalty, bool settle, bool& ok) noexcept {
+typename Nlp::Scalar merit(Nlp& nlp, const X& x, const U& u, const State& x0, typename Nlp::Scalar penalty, bool settle,
+                           bool& ok) noexcept {
   using M = typename Nlp::Model;
+  using Scalar = scalar_t<M>;
   constexpr int N = M::N, nx = M::nx;
   const auto& p = nlp.iterate.p;
-  nlp::NlpValue v;
+  nlp::NlpValue<Scalar> v;
   for (int i = 0; i < nx; ++i) v.infeasibility += std::abs(x0[i] - x[0][i]);
   State x_end;
   for (int k = 0; k < N; ++k) {
     if (integrate_interval<M>(nlp.integrator, nlp.warm[k], x[k].data(), u[k].data(), p[k].data(), x_end.data(),
                               settle) != Status::success) {
       ok = false;
-      return std::numeric_limits<double>::infinity();
+      return std::numeric_limits<Scalar>::infinity();
     }
     for (int i = 0; i < nx; ++i) v.infeasibility += std::abs(x_end[i] - x[k + 1][i]);
     nlp::add_stage_value<M>(v, x[k].data(), u[k].data(), p[k].data());
   }
   for (int k = 1; k <= N; ++k) nlp::add_state_box_value<M>(v, x[k].data(), p[k].data());
   nlp::add_terminal_value<M>(v, x[N].data(), p[N].data());
-  const double value = v.objective + penalty * v.infeasibility;
+  const Scalar value = v.objective + penalty * v.infeasibility;
   ok = ok && std::isfinite(value);
   return value;
 }
@@ -59,16 +64,18 @@ double merit(Nlp& nlp, const X& x, const U& u, const State& x0, double penalty, 
 // The QP model at the step d with the soft rows' slacks at their optimal values: the quadratic
 // cost plus the slack penalties of the linearised soft rows (the m(d) of the Armijo test).
 template <class Qp, class Sol>
-double model_at_step(const Qp& q, const Sol& d) noexcept {
+typename Qp::Scalar model_at_step(const Qp& q, const Sol& d) noexcept {
   constexpr auto dm = Qp::dims;
-  double m = 0.0;
+  using Scalar = typename Qp::Scalar;
+  constexpr Scalar half = 0.5;
+  Scalar m = 0;
   for (int k = 0; k < dm.N; ++k) {
     const auto& dx = d.x[k];
     const auto& du = d.u[k];
-    m += 0.5 * dx.dot(q.Q[k] * dx) + du.dot(q.S[k] * dx) + 0.5 * du.dot(q.R[k] * du) + q.q[k].dot(dx) +
+    m += half * dx.dot(q.Q[k] * dx) + du.dot(q.S[k] * dx) + half * du.dot(q.R[k] * du) + q.q[k].dot(dx) +
          q.r[k].dot(du);
     if constexpr (dm.ns > 0) {
-      const qp::Vec<dm.ng> g = q.C[k] * dx + q.D[k] * du;
+      const qp::Vec<dm.ng, Scalar> g = q.C[k] * dx + q.D[k] * du;
       for (int j = 0; j < dm.ns; ++j) {
         const int i = q.idxs[k](j);
         m += nlp::soft_penalty(g(i), q.lg[k](i), q.ug[k](i), q.zl[k](j), q.zu[k](j), q.Zl[k](j), q.Zu[k](j));
@@ -76,9 +83,9 @@ double model_at_step(const Qp& q, const Sol& d) noexcept {
     }
   }
   const auto& dxN = d.x[dm.N];
-  m += 0.5 * dxN.dot(q.Q[dm.N] * dxN) + q.q[dm.N].dot(dxN);
+  m += half * dxN.dot(q.Q[dm.N] * dxN) + q.q[dm.N].dot(dxN);
   if constexpr (dm.nsN > 0) {
-    const qp::Vec<dm.ngN> g = q.CN * dxN;
+    const qp::Vec<dm.ngN, Scalar> g = q.CN * dxN;
     for (int j = 0; j < dm.nsN; ++j) {
       const int i = q.idxsN(j);
       m += nlp::soft_penalty(g(i), q.lgN(i), q.ugN(i), q.zlN(j), q.zuN(j), q.ZlN(j), q.ZuN(j));
@@ -90,47 +97,49 @@ double model_at_step(const Qp& q, const Sol& d) noexcept {
 // L1 norm of the hard-constraint violation at the linearisation point, from the QP data (the
 // zero step): dynamics defects, x0 - x_0, hard rows and boxes.
 template <class Qp>
-double infeasibility_at_linearisation(const Qp& q) noexcept {
+typename Qp::Scalar infeasibility_at_linearisation(const Qp& q) noexcept {
   constexpr auto dm = Qp::dims;
-  double v = q.x0.template lpNorm<1>();
+  using Scalar = typename Qp::Scalar;
+  Scalar v = q.x0.template lpNorm<1>();
   for (int k = 0; k < dm.N; ++k) {
     v += q.b[k].template lpNorm<1>();
     for (int i = 0; i < dm.ng; ++i) {
-      if (nlp::soft_slot(q.idxs[k], i) < 0) v += nlp::violation(0.0, q.lg[k](i), q.ug[k](i));
+      if (nlp::soft_slot(q.idxs[k], i) < 0) v += nlp::violation(Scalar(0), q.lg[k](i), q.ug[k](i));
     }
-    for (int i = 0; i < dm.nbu; ++i) v += nlp::violation(0.0, q.lbu[k](i), q.ubu[k](i));
+    for (int i = 0; i < dm.nbu; ++i) v += nlp::violation(Scalar(0), q.lbu[k](i), q.ubu[k](i));
   }
   for (int k = 1; k <= dm.N; ++k) {
-    for (int i = 0; i < dm.nbx; ++i) v += nlp::violation(0.0, q.lbx[k](i), q.ubx[k](i));
+    for (int i = 0; i < dm.nbx; ++i) v += nlp::violation(Scalar(0), q.lbx[k](i), q.ubx[k](i));
   }
   for (int i = 0; i < dm.ngN; ++i) {
-    if (nlp::soft_slot(q.idxsN, i) < 0) v += nlp::violation(0.0, q.lgN(i), q.ugN(i));
+    if (nlp::soft_slot(q.idxsN, i) < 0) v += nlp::violation(Scalar(0), q.lgN(i), q.ugN(i));
   }
   return v;
 }
 
 // The QP model's value at the zero step: only the soft rows' optimal slack penalties remain.
 template <class Qp>
-double soft_penalty_at_linearisation(const Qp& q) noexcept {
+typename Qp::Scalar soft_penalty_at_linearisation(const Qp& q) noexcept {
   constexpr auto dm = Qp::dims;
-  double v = 0.0;
+  using Scalar = typename Qp::Scalar;
+  Scalar v = 0;
   for (int k = 0; k < dm.N; ++k) {
     for (int j = 0; j < dm.ns; ++j) {
       const int i = q.idxs[k](j);
-      v += nlp::soft_penalty(0.0, q.lg[k](i), q.ug[k](i), q.zl[k](j), q.zu[k](j), q.Zl[k](j), q.Zu[k](j));
+      v += nlp::soft_penalty(Scalar(0), q.lg[k](i), q.ug[k](i), q.zl[k](j), q.zu[k](j), q.Zl[k](j), q.Zu[k](j));
     }
   }
   for (int j = 0; j < dm.nsN; ++j) {
     const int i = q.idxsN(j);
-    v += nlp::soft_penalty(0.0, q.lgN(i), q.ugN(i), q.zlN(j), q.zuN(j), q.ZlN(j), q.ZuN(j));
+    v += nlp::soft_penalty(Scalar(0), q.lgN(i), q.ugN(i), q.zlN(j), q.zuN(j), q.ZlN(j), q.ZuN(j));
   }
   return v;
 }
 
 // The largest |multiplier| of a QP solution (the exact penalty's lower bound).
 template <class Sol>
-double max_multiplier(const Sol& d) noexcept {
-  double m = 0.0;
+typename Sol::Scalar max_multiplier(const Sol& d) noexcept {
+  typename Sol::Scalar m = 0;
   auto raise = [&m](const auto& stages) {
     for (const auto& v : stages) {
       if (v.size() > 0) m = std::max(m, v.cwiseAbs().maxCoeff());

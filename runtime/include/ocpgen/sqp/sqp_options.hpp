@@ -1,6 +1,7 @@
 #pragma once
 // Options and statistics of ocpgen::SqpSolver.
 #include <limits>
+#include <type_traits>
 
 #include "ocpgen/nlp/clock.hpp"
 #include "ocpgen/nlp/hessian.hpp"
@@ -45,6 +46,19 @@ struct SqpOptions {
   // When the full step fails the Armijo test, try it once with a second-order correction
   // (Nocedal & Wright 2006, sec. 15.6) before backtracking.
   bool second_order_correction = true;
+
+  // The defaults of a solver in Scalar: in float the KKT tolerance is the float QP's stationarity
+  // tolerance, 1e-2, and the QPs are solved to their own defaults (ratio 1: a tighter QP than
+  // qp::IpmOptions::defaults<float> is beyond what float resolves; docs/precision.md).
+  template <class Scalar>
+  static constexpr SqpOptions defaults() noexcept {
+    SqpOptions o;
+    if constexpr (std::is_same_v<Scalar, float>) {
+      o.tolerance = 1e-2;
+      o.qp_tolerance_ratio = 1.0;
+    }
+    return o;
+  }
 };
 
 // Of the last call.

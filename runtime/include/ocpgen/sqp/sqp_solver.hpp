@@ -34,6 +34,7 @@ class SqpSolver {
  public:
   using Model = M;
   using Nlp = nlp::OcpNlp<M>;
+  using Scalar = scalar_t<M>;
   using State = typename Nlp::State;
 
   SqpOptions& options() noexcept { return options_; }
@@ -50,8 +51,8 @@ class SqpSolver {
   };
   // phi(w + alpha d) <= phi(w) + eta alpha min(D, 0)
   struct Armijo {
-    double phi0, predicted, eta;
-    bool holds(double alpha, double phi) const noexcept { return phi <= phi0 + eta * alpha * std::min(predicted, 0.0); }
+    Scalar phi0, predicted, eta;
+    bool holds(Scalar alpha, Scalar phi) const noexcept { return phi <= phi0 + eta * alpha * std::min(predicted, Scalar(0)); }
   };
 
   // The QP counters of one call (the statistics keep the ladder's).
@@ -59,11 +60,11 @@ class SqpSolver {
 
   Status iterate(Nlp& nlp, const State& x0, const QpTolerances& tol, double start, Counters& c) noexcept;
   Status linearise(Nlp& nlp, Counters& c) noexcept;
-  Status take_step(Nlp& nlp, const State& x0, const QpTolerances& tol, double& penalty, Counters& c) noexcept;
-  double line_search(Nlp& nlp, const State& x0, const QpTolerances& tol, double penalty, Counters& c) noexcept;
-  bool corrected_step(Nlp& nlp, const State& x0, const QpTolerances& tol, double penalty, const Armijo& armijo,
+  Status take_step(Nlp& nlp, const State& x0, const QpTolerances& tol, Scalar& penalty, Counters& c) noexcept;
+  Scalar line_search(Nlp& nlp, const State& x0, const QpTolerances& tol, Scalar penalty, Counters& c) noexcept;
+  bool corrected_step(Nlp& nlp, const State& x0, const QpTolerances& tol, Scalar penalty, const Armijo& armijo,
                       Counters& c) noexcept;
-  double merit_along_step(Nlp& nlp, const State& x0, double penalty, double alpha, bool& ok) noexcept;
+  Scalar merit_along_step(Nlp& nlp, const State& x0, Scalar penalty, Scalar alpha, bool& ok) noexcept;
   Status solve_qp(Nlp& nlp, const State& x0, const QpTolerances& tol, Counters& c) noexcept;
   qp::IpmOptions tightened(const qp::IpmOptions& user) const noexcept;
   bool exact() const noexcept { return nlp::effective<M>(options_.hessian) == nlp::HessianMode::exact; }
@@ -72,7 +73,7 @@ class SqpSolver {
   double now() const noexcept { return options_.clock != nullptr ? options_.clock() : 0.0; }
   Status finish(Nlp& nlp, Status s) noexcept;
 
-  SqpOptions options_;
+  SqpOptions options_ = SqpOptions::defaults<Scalar>();
   SqpStats stats_;
 };
 
@@ -100,7 +101,7 @@ Status SqpSolver<M>::solve(Nlp& nlp, const State& x0) noexcept {
 // The iterations until the KKT tolerance, the iteration cap, the time budget or a failure.
 template <OcpModel M>
 Status SqpSolver<M>::iterate(Nlp& nlp, const State& x0, const QpTolerances& tol, double start, Counters& c) noexcept {
-  double penalty = 0.0;
+  Scalar penalty = 0;
   for (;;) {
     Status s = linearise(nlp, c);
     if (s != Status::success) return s;
@@ -135,7 +136,7 @@ Status SqpSolver<M>::linearise(Nlp& nlp, Counters& c) noexcept {
 // One iteration after the linearisation: the rest of an exact Hessian, the QP, the line search,
 // the step. The dual iterate takes the QP's full step whatever alpha.
 template <OcpModel M>
-Status SqpSolver<M>::take_step(Nlp& nlp, const State& x0, const QpTolerances& tol, double& penalty,
+Status SqpSolver<M>::take_step(Nlp& nlp, const State& x0, const QpTolerances& tol, Scalar& penalty,
                                 Counters& c) noexcept {
   auto& it = nlp.iterate;
   if (exact()) {
@@ -148,7 +149,7 @@ Status SqpSolver<M>::take_step(Nlp& nlp, const State& x0, const QpTolerances& to
   }
   const Status s = solve_qp(nlp, x0, tol, c);
   if (!usable(s)) return s;
-  penalty = std::max(penalty, 1.1 * sqp::max_multiplier(nlp.qp_solution) + 1e-8);
+  penalty = std::max(penalty, Scalar(1.1) * sqp::max_multiplier(nlp.qp_solution) + Scalar(1e-8));
   stats_.step_length = line_search(nlp, x0, tol, penalty, c);
   it.x = nlp.workspace.trial.x;
   it.u = nlp.workspace.trial.u;
@@ -163,25 +164,26 @@ Status SqpSolver<M>::take_step(Nlp& nlp, const State& x0, const QpTolerances& to
 // QP's inexactness, |QP objective - m(d)|) cannot be judged by phi: it is taken unless phi rises
 // by more than that.
 template <OcpModel M>
-double SqpSolver<M>::line_search(Nlp& nlp, const State& x0, const QpTolerances& tol, double penalty,
+scalar_t<M> SqpSolver<M>::line_search(Nlp& nlp, const State& x0, const QpTolerances& tol, Scalar penalty,
                                  Counters& c) noexcept {
-  const double model = sqp::model_at_step(nlp.qp, nlp.qp_solution);
-  const double predicted = model - sqp::soft_penalty_at_linearisation(nlp.qp) -
+  const Scalar model = sqp::model_at_step(nlp.qp, nlp.qp_solution);
+  const Scalar predicted = model - sqp::soft_penalty_at_linearisation(nlp.qp) -
                            penalty * sqp::infeasibility_at_linearisation(nlp.qp);
   auto& trial = nlp.workspace.trial;
   trial.x = nlp.iterate.x;
   trial.u = nlp.iterate.u;
   bool ok = true;
-  const double phi0 = sqp::merit(nlp, trial.x, trial.u, x0, penalty, settle(), ok);
-  const double resolution =
-      sqp::merit_resolution * std::max(1.0, std::abs(phi0)) + std::abs(nlp.qp_solution.objective - model);
-  const Armijo armijo{phi0, predicted, options_.armijo};
-  double alpha = 1.0;
-  double phi = merit_along_step(nlp, x0, penalty, 1.0, ok);
-  bool accepted = ok && (armijo.holds(1.0, phi) || (-predicted <= resolution && phi <= phi0 + resolution));
+  const Scalar phi0 = sqp::merit(nlp, trial.x, trial.u, x0, penalty, settle(), ok);
+  const Scalar resolution =
+      sqp::merit_resolution<Scalar> * std::max(Scalar(1), std::abs(phi0)) + std::abs(nlp.qp_solution.objective - model);
+  const Armijo armijo{phi0, predicted, static_cast<Scalar>(options_.armijo)};
+  Scalar alpha = 1;
+  Scalar phi = merit_along_step(nlp, x0, penalty, Scalar(1), ok);
+  bool accepted = ok && (armijo.holds(Scalar(1), phi) || (-predicted <= resolution && phi <= phi0 + resolution));
   if (!accepted && options_.second_order_correction) accepted = corrected_step(nlp, x0, tol, penalty, armijo, c);
-  while (!accepted && alpha * 0.5 >= options_.min_step) {
-    alpha *= 0.5;
+  const Scalar min_step = static_cast<Scalar>(options_.min_step);
+  while (!accepted && alpha * Scalar(0.5) >= min_step) {
+    alpha *= Scalar(0.5);
     phi = merit_along_step(nlp, x0, penalty, alpha, ok);
     accepted = ok && armijo.holds(alpha, phi);
   }
@@ -193,7 +195,7 @@ double SqpSolver<M>::line_search(Nlp& nlp, const State& x0, const QpTolerances& 
 // (then qp_solution is it), else d is restored. The dual iterate is moved to d's multipliers
 // first (it takes them in any case), which frees qp_solution for the corrected QP.
 template <OcpModel M>
-bool SqpSolver<M>::corrected_step(Nlp& nlp, const State& x0, const QpTolerances& tol, double penalty,
+bool SqpSolver<M>::corrected_step(Nlp& nlp, const State& x0, const QpTolerances& tol, Scalar penalty,
                                   const Armijo& armijo, Counters& c) noexcept {
   auto& it = nlp.iterate;
   it.multipliers = nlp.qp_solution;
@@ -201,8 +203,8 @@ bool SqpSolver<M>::corrected_step(Nlp& nlp, const State& x0, const QpTolerances&
   auto& trial = nlp.workspace.trial;
   if (sqp::shift_qp_by_second_order_error(nlp, trial.x, trial.u, settle()) && usable(solve_qp(nlp, x0, tol, c))) {
     bool ok = true;
-    const double phi = merit_along_step(nlp, x0, penalty, 1.0, ok);
-    accepted = ok && armijo.holds(1.0, phi);
+    const Scalar phi = merit_along_step(nlp, x0, penalty, Scalar(1), ok);
+    accepted = ok && armijo.holds(Scalar(1), phi);
   }
   if (accepted) {
     ++stats_.second_order_corrections;
@@ -214,7 +216,7 @@ bool SqpSolver<M>::corrected_step(Nlp& nlp, const State& x0, const QpTolerances&
 
 // phi at w + alpha d, the trial point moved there.
 template <OcpModel M>
-double SqpSolver<M>::merit_along_step(Nlp& nlp, const State& x0, double penalty, double alpha, bool& ok) noexcept {
+scalar_t<M> SqpSolver<M>::merit_along_step(Nlp& nlp, const State& x0, Scalar penalty, Scalar alpha, bool& ok) noexcept {
   auto& trial = nlp.workspace.trial;
   nlp.iterate.point_along_step(nlp.qp_solution, alpha, trial.x, trial.u);
   ok = true;

@@ -31,9 +31,25 @@ namespace detail {
 // GCC zeroes a stack copy of them and splits 24 rows into 16 + 8. Loads and stores go through
 // memcpy (operands are not aligned); packs are passed by reference only (by value they would
 // change the ABI between targets).
-using Pack = double __attribute__((vector_size(kRowBlock * sizeof(double))));
-inline void load(Pack& v, const double* p) noexcept { std::memcpy(&v, p, sizeof v); }
-inline void store(double* p, const Pack& v) noexcept { std::memcpy(p, &v, sizeof v); }
+// A float build keeps the double's row block (kRowBlock floats, half a register): the padding of
+// the operands is then the same in both precisions.
+template <class Scalar>
+struct PackType;
+template <>
+struct PackType<double> {
+  typedef double type __attribute__((vector_size(kRowBlock * sizeof(double))));
+};
+template <>
+struct PackType<float> {
+  typedef float type __attribute__((vector_size(kRowBlock * sizeof(float))));
+};
+template <class Scalar>
+using PackOf = typename PackType<Scalar>::type;
+using Pack = PackOf<double>;
+template <class P, class Scalar>
+inline void load(P& v, const Scalar* p) noexcept { std::memcpy(&v, p, sizeof v); }
+template <class P, class Scalar>
+inline void store(Scalar* p, const P& v) noexcept { std::memcpy(p, &v, sizeof v); }
 #if defined(__AVX512F__)
 // 32 registers: the whole tile height at once, 8 columns, so each register of `a` is loaded once
 // per 8 FMAs and the tiles of a lower triangle start exactly at their diagonal register block.
@@ -48,9 +64,10 @@ inline constexpr int kPacksPerBlock = 3;
 
 // One register block: R packs of rows, all in registers through the depth loop.
 template <int R, int depth, int cols, int lda, int ldb, int ldc, bool b_transposed, bool add,
-          int ldc0>
-inline void block(const double* __restrict a, const double* __restrict b, const double* c0,
-                  double* c) noexcept {
+          int ldc0, class Scalar>
+inline void block(const Scalar* __restrict a, const Scalar* __restrict b, const Scalar* c0,
+                  Scalar* c) noexcept {
+  using Pack = PackOf<Scalar>;
   Pack acc[cols][R];
 #pragma GCC unroll 8
   for (int j = 0; j < cols; ++j)
@@ -65,7 +82,7 @@ inline void block(const double* __restrict a, const double* __restrict b, const 
     for (int r = 0; r < R; ++r) load(al[r], a + lda * l + kRowBlock * r);
 #pragma GCC unroll 8
     for (int j = 0; j < cols; ++j) {
-      const double blj = b_transposed ? b[j + ldb * l] : b[l + ldb * j];
+      const Scalar blj = b_transposed ? b[j + ldb * l] : b[l + ldb * j];
 #pragma GCC unroll 8
       for (int r = 0; r < R; ++r) acc[j][r] += al[r] * blj;
     }
@@ -77,9 +94,9 @@ inline void block(const double* __restrict a, const double* __restrict b, const 
 }
 
 template <int rows, int depth, int cols, int lda, int ldb, int ldc, bool b_transposed, bool add,
-          int ldc0 = ldc>
-inline void tile(const double* __restrict a, const double* __restrict b, const double* c0,
-                 double* c) noexcept {
+          int ldc0 = ldc, class Scalar>
+inline void tile(const Scalar* __restrict a, const Scalar* __restrict b, const Scalar* c0,
+                 Scalar* c) noexcept {
   static_assert(rows % kRowBlock == 0, "rows must be padded to whole registers");
   constexpr int P = rows / kRowBlock, B = kPacksPerBlock;
   [&]<int... I>(std::integer_sequence<int, I...>) {
@@ -92,18 +109,18 @@ inline void tile(const double* __restrict a, const double* __restrict b, const d
 // Without SIMD: plain loops over unpadded rows.
 inline constexpr int kColBlock = 4;
 template <int rows, int depth, int cols, int lda, int ldb, int ldc, bool b_transposed, bool add,
-          int ldc0 = ldc>
-inline void tile(const double* __restrict a, const double* __restrict b, const double* c0,
-                 double* c) noexcept {
-  double acc[cols][rows];
+          int ldc0 = ldc, class Scalar>
+inline void tile(const Scalar* __restrict a, const Scalar* __restrict b, const Scalar* c0,
+                 Scalar* c) noexcept {
+  Scalar acc[cols][rows];
   for (int j = 0; j < cols; ++j)
-    for (int i = 0; i < rows; ++i) acc[j][i] = add ? c0[i + ldc0 * j] : 0.0;
+    for (int i = 0; i < rows; ++i) acc[j][i] = add ? c0[i + ldc0 * j] : Scalar(0);
   for (int l = 0; l < depth; ++l) {
-    const double* al = a + lda * l;
-    double bl[cols];
+    const Scalar* al = a + lda * l;
+    Scalar bl[cols];
     for (int j = 0; j < cols; ++j) bl[j] = b_transposed ? b[j + ldb * l] : b[l + ldb * j];
     for (int i = 0; i < rows; ++i) {
-      const double ai = al[i];
+      const Scalar ai = al[i];
       for (int j = 0; j < cols; ++j) acc[j][i] += ai * bl[j];
     }
   }

@@ -84,9 +84,9 @@ bool RiccatiIpm<dm>::factorise(const OcpQp<dm>& qp) noexcept {
         Jt_.data() + xo, PBA_WDC.data() + nxg * nu, H.data() + xo + nzp * nu,
         H.data() + xo + nzp * nu);
     add_box_weights(qp, k, H);
-    const double shift = linalg::cholesky_shifted<nu>(H.template topLeftCorner<nu, nu>(), Lr_[k]);
-    if (shift < 0.0) return false;
-    if (shift > 0.0) ++stats_.shifted_factorisations;
+    const Scalar shift = linalg::cholesky_shifted<nu>(H.template topLeftCorner<nu, nu>(), Lr_[k]);
+    if (shift < 0) return false;
+    if (shift > 0) ++stats_.shifted_factorisations;
     // K' = -H_xu H_uu^{-1}; rows xo .. xo + nxp of H: H_xu, then zero padding
     Kt_[k] = -H.template block<nxp, nu>(xo, 0);
     linalg::cholesky_solve_right(Lr_[k], Kt_[k]);

@@ -23,8 +23,8 @@ auto RiccatiIpm<dm>::stage_product(const OcpQp<dm>& qp, int k, const VecU& u,
 }
 
 template <Dims dm>
-void RiccatiIpm<dm>::jacobian_transposed(const OcpQp<dm>& qp, int k, const double* y_dyn,
-                                         const double* y_g, Vec<nzp>& out) noexcept {
+void RiccatiIpm<dm>::jacobian_transposed(const OcpQp<dm>& qp, int k, const Scalar* y_dyn,
+                                         const Scalar* y_g, Vec<nzp>& out) noexcept {
   linalg::gemv_transposed<nx, nu, nx, false>(qp.B[k].data(), y_dyn, out.data());
   linalg::gemv_transposed<nx, nx, nx, false>(qp.A[k].data(), y_dyn, out.data() + xo);
   if constexpr (dm.ng > 0) {

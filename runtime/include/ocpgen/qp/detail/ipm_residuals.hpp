@@ -9,7 +9,7 @@ namespace ocpgen::qp {
 
 template <Dims dm>
 void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
-  double stat = 0.0, eq = 0.0, ineq = 0.0, comp = 0.0, ray_residual = 0.0;
+  Scalar stat = 0.0, eq = 0.0, ineq = 0.0, comp = 0.0, ray_residual = 0.0;
   for (int k = 0; k < N; ++k) {
     const VecJ Jz = stage_product(qp, k, u_[k], x_[k]);
     ineq_[k].residuals(stage_rows(qp, k, x_[k], u_[k], Jz), slack_weights(qp, k));
@@ -51,18 +51,18 @@ void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
     rx += f0N_;
     stat = std::max(stat, rx.cwiseAbs().maxCoeff());
   }
-  double comp_sum = ineqN_.complementarity_sum();
+  Scalar comp_sum = ineqN_.complementarity_sum();
   for (int k = 0; k < N; ++k) comp_sum += ineq_[k].complementarity_sum();
   // Ipopt's dual scaling s_d = max(100, mean |multiplier|) / 100 (Waechter & Biegler 2006, eq. 5)
-  double dual_sum = ineqN_.dual_sum();
+  Scalar dual_sum = ineqN_.dual_sum();
   for (int k = 0; k < N; ++k) dual_sum += pi_[k].cwiseAbs().sum() + ineq_[k].dual_sum();
   ray_residual_ = ray_residual;
   stats_.res_stat = stat;
-  stats_.stat_scale = std::max(1.0, dual_sum / (N * nx + n_ineq_) / 100.0);
+  stats_.stat_scale = std::max(Scalar(1), dual_sum / (N * nx + n_ineq_) / Scalar(100));
   stats_.res_eq = eq;
   stats_.res_ineq = ineq;
   stats_.res_comp = comp;
-  stats_.mu = n_ineq_ > 0.0 ? comp_sum / n_ineq_ : 0.0;
+  stats_.mu = n_ineq_ > 0 ? comp_sum / n_ineq_ : Scalar(0);
 }
 
 // Primal infeasibility certificate (Farkas' lemma; the test of Wright 1997, ch. 9, and of OSQP,
@@ -78,10 +78,10 @@ void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
 // (slack_ray_residual) and can never make the test fire.
 template <Dims dm>
 bool RiccatiIpm<dm>::infeasibility_certified(const OcpQp<dm>& qp) const noexcept {
-  if (!(options_.infeasibility_radius > 0.0)) return false;
-  double ray = ineqN_.ray_value() + pi_[0].dot(qp.A[0] * qp.x0);
-  double residual = ray_residual_ + ineqN_.slack_ray_residual();
-  double size = std::max({data_size_, x_[N].cwiseAbs().maxCoeff(), ineqN_.slack_max()});
+  if (!(options_.infeasibility_radius > 0)) return false;
+  Scalar ray = ineqN_.ray_value() + pi_[0].dot(qp.A[0] * qp.x0);
+  Scalar residual = ray_residual_ + ineqN_.slack_ray_residual();
+  Scalar size = std::max({data_size_, x_[N].cwiseAbs().maxCoeff(), ineqN_.slack_max()});
   if constexpr (dm.ng > 0) {
     const auto& in = ineq_[0];
     const VecC dual = in.mu.cwiseProduct(in.lamu) - in.ml.cwiseProduct(in.laml);
@@ -93,7 +93,7 @@ bool RiccatiIpm<dm>::infeasibility_certified(const OcpQp<dm>& qp) const noexcept
     size = std::max({size, x_[k].cwiseAbs().maxCoeff(), u_[k].cwiseAbs().maxCoeff(),
                      ineq_[k].slack_max()});
   }
-  return ray > 0.0 && ray > options_.infeasibility_radius * size * residual;
+  return ray > 0 && ray > Scalar(options_.infeasibility_radius) * size * residual;
 }
 
 // f0 = [R S; S' Q] [u; x] + [r; q] at the iterate, read from the QP's own blocks, column by column

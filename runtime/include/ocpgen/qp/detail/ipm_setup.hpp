@@ -82,16 +82,16 @@ bool RiccatiIpm<dm>::load(const OcpQp<dm>& qp) noexcept {
   consistent = ineqN_.load(lower, upper, VecCN::Ones(), dm.nbx, qp.idxsN) && consistent;
   n_ineq_ = ineqN_.count();
   for (int k = 0; k < N; ++k) n_ineq_ += ineq_[k].count();
-  data_size_ = std::max({1.0, qp.x0.cwiseAbs().maxCoeff(), ineqN_.bound_max()});
+  data_size_ = std::max({Scalar(1), qp.x0.cwiseAbs().maxCoeff(), ineqN_.bound_max()});
   for (int k = 0; k < N; ++k)
     data_size_ = std::max({data_size_, qp.b[k].cwiseAbs().maxCoeff(), ineq_[k].bound_max()});
   return consistent;
 }
 
 template <Dims dm>
-double RiccatiIpm<dm>::linear_cost_scale(const OcpQp<dm>& qp) const noexcept {
+scalar_of<dm> RiccatiIpm<dm>::linear_cost_scale(const OcpQp<dm>& qp) const noexcept {
   // slack weights of absent sides (infinite bound) are left out: no multiplier ever sees them
-  double s = qp.q[N].cwiseAbs().maxCoeff();
+  Scalar s = qp.q[N].cwiseAbs().maxCoeff();
   if constexpr (dm.nsN > 0)
     s = std::max({s, ineqN_.msl.cwiseProduct(qp.zlN).cwiseAbs().maxCoeff(),
                   ineqN_.msu.cwiseProduct(qp.zuN).cwiseAbs().maxCoeff()});
@@ -116,7 +116,7 @@ void RiccatiIpm<dm>::start(const OcpQp<dm>& qp, const OcpQpSolution<dm>& sol) no
       u_[k] = sol.u[k];
       pi_[k] = sol.pi[k];
     }
-    const double f = options_.warm_start_floor;
+    const Scalar f = options_.warm_start_floor;
     for (int k = 0; k < N; ++k) {
       VecC lam_l, lam_u;
       lam_l << sol.lam_lbx[k], sol.lam_lbu[k], sol.lam_lg[k];
@@ -132,8 +132,8 @@ void RiccatiIpm<dm>::start(const OcpQp<dm>& qp, const OcpQpSolution<dm>& sol) no
     return;
   }
   for (int k = 1; k <= N; ++k) x_[k].setZero();
-  const double mu0 =
-      options_.scale_mu0 ? std::max(options_.mu0, linear_cost_scale(qp)) : options_.mu0;
+  const Scalar mu0 =
+      options_.scale_mu0 ? std::max(Scalar(options_.mu0), linear_cost_scale(qp)) : Scalar(options_.mu0);
   for (int k = 0; k < N; ++k) {
     u_[k].setZero();
     pi_[k].setZero();

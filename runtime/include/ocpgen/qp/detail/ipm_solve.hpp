@@ -15,7 +15,7 @@ bool RiccatiIpm<dm>::converged() const noexcept {
 
 // Every stage's inequalities linearised for the centring target sigma_mu.
 template <Dims dm>
-void RiccatiIpm<dm>::linearise(const OcpQp<dm>& qp, double sigma_mu, bool corrector) noexcept {
+void RiccatiIpm<dm>::linearise(const OcpQp<dm>& qp, Scalar sigma_mu, bool corrector) noexcept {
   for (int k = 0; k < N; ++k) ineq_[k].linearise(sigma_mu, corrector, slack_weights(qp, k));
   ineqN_.linearise(sigma_mu, corrector, terminal_slack_weights(qp));
 }
@@ -29,19 +29,19 @@ bool RiccatiIpm<dm>::predictor_corrector(const OcpQp<dm>& qp) noexcept {
   if (!factorise(qp)) return false;
   solve_newton(qp);
   if (!step_finite()) return false;
-  const double mu = stats_.mu;
-  const double alpha_aff = std::min(1.0, max_step());
-  const double mu_aff = n_ineq_ > 0.0 ? complementarity_after(alpha_aff) / n_ineq_ : 0.0;
-  const double ratio = mu > 0.0 ? mu_aff / mu : 0.0;
+  const Scalar mu = stats_.mu;
+  const Scalar alpha_aff = std::min(Scalar(1), max_step());
+  const Scalar mu_aff = n_ineq_ > 0 ? complementarity_after(alpha_aff) / n_ineq_ : Scalar(0);
+  const Scalar ratio = mu > 0 ? mu_aff / mu : Scalar(0);
   // Mehrotra's centring, with a floor: driving mu far below tol_comp only makes lam / t explode
   // (ill-conditioned Riccati factors) while the stationarity residual has nothing left to gain.
-  const double sigma_mu =
-      std::max(std::clamp(ratio * ratio * ratio, 0.0, 1.0) * mu, 1e-3 * options_.tol_comp);
+  const Scalar sigma_mu =
+      std::max(std::clamp(ratio * ratio * ratio, Scalar(0), Scalar(1)) * mu, Scalar(1e-3) * Scalar(options_.tol_comp));
   linearise(qp, sigma_mu, true);
   solve_newton(qp);
   if (!step_finite()) return false;
-  const double tau = options_.fraction_to_boundary;
-  take_step(std::min(1.0, std::max(tau, 1.0 - mu) * max_step()));
+  const Scalar tau = options_.fraction_to_boundary;
+  take_step(std::min(Scalar(1), std::max(tau, 1 - mu) * max_step()));
   return true;
 }
 
@@ -75,9 +75,9 @@ Status RiccatiIpm<dm>::solve(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexce
       status = Status::numerical_failure;
       break;
     }
-    double dual = ineqN_.dual_max();
+    Scalar dual = ineqN_.dual_max();
     for (const auto& in : ineq_) dual = std::max(dual, in.dual_max());
-    if (dual > options_.infeasibility_dual_bound) {
+    if (dual > Scalar(options_.infeasibility_dual_bound)) {
       evaluate_residuals(qp);
       stats_.iterations = it + 1;
       status = Status::infeasible;

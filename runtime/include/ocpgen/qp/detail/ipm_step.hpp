@@ -7,15 +7,15 @@
 namespace ocpgen::qp {
 
 template <Dims dm>
-double RiccatiIpm<dm>::max_step() const noexcept {
-  double a = ineqN_.max_step(1e300);
+scalar_of<dm> RiccatiIpm<dm>::max_step() const noexcept {
+  Scalar a = ineqN_.max_step(1e300);
   for (int k = 0; k < N; ++k) a = ineq_[k].max_step(a);
   return a;
 }
 
 template <Dims dm>
-double RiccatiIpm<dm>::complementarity_after(double alpha) const noexcept {
-  double s = ineqN_.complementarity_after(alpha);
+scalar_of<dm> RiccatiIpm<dm>::complementarity_after(Scalar alpha) const noexcept {
+  Scalar s = ineqN_.complementarity_after(alpha);
   for (int k = 0; k < N; ++k) s += ineq_[k].complementarity_after(alpha);
   return s;
 }
@@ -24,14 +24,14 @@ double RiccatiIpm<dm>::complementarity_after(double alpha) const noexcept {
 // overflows from finite parts is a step of 1e308, a failure as well).
 template <Dims dm>
 bool RiccatiIpm<dm>::step_finite() const noexcept {
-  double s = ineqN_.step_sum();
+  Scalar s = ineqN_.step_sum();
   for (int k = 0; k < N; ++k)
     s += ineq_[k].step_sum() + du_[k].sum() + dx_[k + 1].sum() + pi_new_[k].sum();
   return std::isfinite(s);
 }
 
 template <Dims dm>
-void RiccatiIpm<dm>::take_step(double alpha) noexcept {
+void RiccatiIpm<dm>::take_step(Scalar alpha) noexcept {
   for (int k = 0; k < N; ++k) {
     x_[k + 1] += alpha * dx_[k + 1];
     u_[k] += alpha * du_[k];
@@ -43,7 +43,7 @@ void RiccatiIpm<dm>::take_step(double alpha) noexcept {
 
 template <Dims dm>
 void RiccatiIpm<dm>::export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) const noexcept {
-  double obj = 0.0;
+  Scalar obj = 0.0;
   for (int k = 0; k < N; ++k) {
     const auto& in = ineq_[k];
     sol.x[k] = x_[k];
@@ -60,8 +60,8 @@ void RiccatiIpm<dm>::export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol
     sol.su[k] = in.reported_su();
     sol.lam_sl[k] = in.msl.cwiseProduct(in.lamsl);
     sol.lam_su[k] = in.msu.cwiseProduct(in.lamsu);
-    obj += 0.5 * x_[k].dot(qp.Q[k] * x_[k]) + u_[k].dot(qp.S[k] * x_[k]) +
-           0.5 * u_[k].dot(qp.R[k] * u_[k]) + qp.q[k].dot(x_[k]) + qp.r[k].dot(u_[k]) +
+    obj += Scalar(0.5) * x_[k].dot(qp.Q[k] * x_[k]) + u_[k].dot(qp.S[k] * x_[k]) +
+           Scalar(0.5) * u_[k].dot(qp.R[k] * u_[k]) + qp.q[k].dot(x_[k]) + qp.r[k].dot(u_[k]) +
            in.slack_cost(slack_weights(qp, k));
   }
   sol.x[N] = x_[N];
@@ -74,7 +74,7 @@ void RiccatiIpm<dm>::export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol
   sol.suN = ineqN_.reported_su();
   sol.lam_slN = ineqN_.msl.cwiseProduct(ineqN_.lamsl);
   sol.lam_suN = ineqN_.msu.cwiseProduct(ineqN_.lamsu);
-  obj += 0.5 * x_[N].dot(qp.Q[N] * x_[N]) + qp.q[N].dot(x_[N]) + ineqN_.slack_cost(terminal_slack_weights(qp));
+  obj += Scalar(0.5) * x_[N].dot(qp.Q[N] * x_[N]) + qp.q[N].dot(x_[N]) + ineqN_.slack_cost(terminal_slack_weights(qp));
   sol.objective = obj;
 }
 
