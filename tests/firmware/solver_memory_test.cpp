@@ -68,16 +68,27 @@ TEST(SolverMemory, QpSolverHoldsOneCopyOfTheStageJacobianAndNoneOfTheHessian) {
   EXPECT_LT(sizeof(Ipm), sizeof(Solver::Qp) + 2 * hessian_blocks);
 }
 
-// The QP solver's own state, today about 203 KB (generic build): the Riccati cost matrices as
+// The QP solver's own state, today about 181 KB (generic build): the Riccati cost matrices as
 // packed triangles (a full padded P per stage would add about 33 KB), the inequality state
-// without the terms that are formed again where read (they were 45 KB), no per-stage gradient.
+// without the terms that are formed again where read (they were 67 KB: the soft rows' lam / t,
+// the complementarity residuals and the reciprocals), no per-stage gradient.
 TEST(SolverMemory, QpSolverKeepsOnlyWhatCrossesItsSweeps) {
-  EXPECT_LT(sizeof(Ipm), 215'000u);
+  EXPECT_LT(sizeof(Ipm), 190'000u);
 }
 
-// A bound on the whole object: today's figure with little room, so that growth is a decision.
-// (A 400 KB solver needs the QP data in the solver's own layout, symmetric Q storage and a float
-// build: docs/firmware.md.)
-TEST(SolverMemory, SolverStaysWithinItsBudget) { EXPECT_LE(sizeof(Solver), 600'000u); }
+// One stage's inequality state holds its data (bounds and masks: 4 stacked-row vectors, 2 soft-row
+// vectors and the soft rows' indices), the iterate (4 + 4), its residuals (2 + 2), w and gamma
+// (2) and the step (4 + 4). The complementarity residuals and reciprocals that linearise forms are
+// formed again by recover (4 more stacked-row and 6 more soft-row vectors if they were stored).
+TEST(SolverMemory, InequalityStateHoldsNoTermFormedAgain) {
+  using Ineq = ocpgen::qp::StageInequalities<Ipm::nc, Solver::dims.ns>;
+  constexpr std::size_t row = sizeof(double) * Ipm::nc, soft = sizeof(double) * Solver::dims.ns;
+  constexpr std::size_t indices = sizeof(int) * Solver::dims.ns;
+  EXPECT_LE(sizeof(Ineq), 16 * row + 12 * soft + indices + 16);
+}
+
+// A bound on the whole object: today's figure (569,088 B, generic build) with little room, so
+// that growth is a decision. (What a 400 KB solver still needs: docs/firmware.md.)
+TEST(SolverMemory, SolverStaysWithinItsBudget) { EXPECT_LE(sizeof(Solver), 575'000u); }
 
 }  // namespace

@@ -146,6 +146,10 @@ class RiccatiIpm {
   double n_ineq_ = 0.0;
   double data_size_ = 1.0;         // max(1, |x0|, |b|, finite bounds), set by load
   double ray_residual_ = 0.0;      // l1 norm of J' y in (u, x) at the iterate (evaluate_residuals)
+  // the latest linearise's centring target and whether it was the corrector's: the forward
+  // sweep's recover forms the same terms again from them (stage_inequalities.hpp)
+  double sigma_mu_ = 0.0;
+  bool corrector_ = false;
   // Nothing of the QP is copied per stage: the products read A, B, C, D, Q, S, R in place. Only
   // the Riccati step of one stage at a time stacks its data in z = [u; x], rows in the layout of
   // nzp (x from row xo, the other rows zero), for the register-blocked product

@@ -30,11 +30,11 @@ struct SlackWeights {
 };
 
 // Only what one phase of an iteration hands to the next is kept: the iterate, its residuals,
-// what the backward sweep needs (w, gamma), what the forward sweep's recover needs that is not
-// cheap to form again (complementarity residuals, reciprocals) and the step. The terms lam / t
-// and (rc + lam rg) / t of the soft rows are formed again where recover reads them, by the same
-// operations: without FMA the results are those of keeping them (with FMA the compiler may fuse
-// a product it no longer stores, a rounding-level difference).
+// what the backward sweep needs (w, gamma) and the step. The complementarity residuals and the
+// reciprocals that linearise forms (CentringTerms) are formed again by recover, by the same
+// operations on the same values, so they are the same numbers without being stored (1,088 B per
+// aircraft stage; recover pays a few divisions). Without FMA every result is that of keeping
+// them; with FMA the compiler may fuse a product it no longer stores, a rounding-level difference.
 template <int nc, int ns>
 struct StageInequalities {
   using VecC = Eigen::Matrix<double, nc, 1>;
@@ -51,12 +51,6 @@ struct StageInequalities {
   // linearisation at the iterate
   VecC rgl, rgu;  // primal residuals g(z) - t
   VecS rsl, rsu;  // stationarity of the soft slacks
-  VecC rcl, rcu;  // complementarity residuals lam .* t - sigma mu (+ dlam .* dt in a corrector)
-  VecS rcsl, rcsu;
-  // reciprocals of the slacks and of the soft-slack pivots, formed once by linearise: recover
-  // multiplies instead of dividing (recover: 45 -> 39 ns per aircraft stage)
-  VecC itl, itu;
-  VecS isl, isu, idl, idu;
   VecC w, gamma;
   // step; its products dt .* dlam are Mehrotra's second-order term of the corrector's linearise
   VecC dtl, dtu, dlaml, dlamu;
@@ -92,12 +86,9 @@ struct StageInequalities {
   // Zeroes every iterate and workspace quantity, so that no value of an earlier (possibly failed)
   // solve can reach this one.
   void clear_workspace() noexcept {
-    for (VecC* v : {&tl, &tu, &laml, &lamu, &rgl, &rgu, &rcl, &rcu, &itl, &itu, &w, &gamma, &dtl,
-                    &dtu, &dlaml, &dlamu})
+    for (VecC* v : {&tl, &tu, &laml, &lamu, &rgl, &rgu, &w, &gamma, &dtl, &dtu, &dlaml, &dlamu})
       v->setZero();
-    for (VecS* v : {&sl, &su, &lamsl, &lamsu, &rsl, &rsu, &rcsl, &rcsu, &isl, &isu, &idl, &idu,
-                    &dsl, &dsu, &dlamsl, &dlamsu})
-      v->setZero();
+    for (VecS* v : {&sl, &su, &lamsl, &lamsu, &rsl, &rsu, &dsl, &dsu, &dlamsl, &dlamsu}) v->setZero();
   }
 
   double count() const noexcept { return ml.sum() + mu.sum() + msl.sum() + msu.sum(); }
@@ -189,63 +180,84 @@ struct StageInequalities {
     return std::max(max_abs(reported_sl()), max_abs(reported_su()));
   }
 
-  // Builds w and gamma for target complementarity sigma_mu; with `corrector`, adds Mehrotra's
-  // second-order term dt .* dlam of the predictor's step, still held (Mehrotra 1992; Nocedal &
-  // Wright eq. 14.35). The predictor never reads it (0 * a stale inf would be NaN).
-  void linearise(double sigma_mu, bool corrector, const Weights& wt) noexcept {
-    rcl = ml.cwiseProduct(laml.cwiseProduct(tl) - VecC::Constant(sigma_mu));
-    rcu = mu.cwiseProduct(lamu.cwiseProduct(tu) - VecC::Constant(sigma_mu));
-    rcsl = msl.cwiseProduct(lamsl.cwiseProduct(sl) - VecS::Constant(sigma_mu));
-    rcsu = msu.cwiseProduct(lamsu.cwiseProduct(su) - VecS::Constant(sigma_mu));
+  // What linearise forms from the iterate for the centring target sigma_mu and recover reads:
+  // the complementarity residuals lam .* t - sigma mu (with `corrector`, plus Mehrotra's
+  // second-order term dt .* dlam of the predictor's step, still held: Mehrotra 1992; Nocedal &
+  // Wright eq. 14.35; the predictor never reads it, as 0 * a stale inf would be NaN), the
+  // reciprocals of the slacks (recover multiplies instead of dividing) and of the soft-slack pivots.
+  struct CentringTerms {
+    VecC rcl, rcu, itl, itu;
+    VecS rcsl, rcsu, isl, isu, idl, idu;
+  };
+  CentringTerms centring_terms(double sigma_mu, bool corrector, const Weights& wt) const noexcept {
+    CentringTerms c;
+    c.rcl = ml.cwiseProduct(laml.cwiseProduct(tl) - VecC::Constant(sigma_mu));
+    c.rcu = mu.cwiseProduct(lamu.cwiseProduct(tu) - VecC::Constant(sigma_mu));
+    c.rcsl = msl.cwiseProduct(lamsl.cwiseProduct(sl) - VecS::Constant(sigma_mu));
+    c.rcsu = msu.cwiseProduct(lamsu.cwiseProduct(su) - VecS::Constant(sigma_mu));
     if (corrector) {
-      rcl += ml.cwiseProduct(dtl.cwiseProduct(dlaml));
-      rcu += mu.cwiseProduct(dtu.cwiseProduct(dlamu));
-      rcsl += msl.cwiseProduct(dsl.cwiseProduct(dlamsl));
-      rcsu += msu.cwiseProduct(dsu.cwiseProduct(dlamsu));
+      c.rcl += ml.cwiseProduct(dtl.cwiseProduct(dlaml));
+      c.rcu += mu.cwiseProduct(dtu.cwiseProduct(dlamu));
+      c.rcsl += msl.cwiseProduct(dsl.cwiseProduct(dlamsl));
+      c.rcsu += msu.cwiseProduct(dsu.cwiseProduct(dlamsu));
     }
-    itl = tl.cwiseInverse();
-    itu = tu.cwiseInverse();
-    isl = sl.cwiseInverse();
-    isu = su.cwiseInverse();
-    const VecC Wl = ml.cwiseProduct(laml.cwiseProduct(itl));
-    const VecC Wu = mu.cwiseProduct(lamu.cwiseProduct(itu));
-    const VecS Wsl = msl.cwiseProduct(lamsl.cwiseProduct(isl));
-    const VecS Wsu = msu.cwiseProduct(lamsu.cwiseProduct(isu));
-    const VecC rhol = (rcl + laml.cwiseProduct(rgl)).cwiseProduct(itl);
-    const VecC rhou = (rcu + lamu.cwiseProduct(rgu)).cwiseProduct(itu);
-    const VecS rhosl = rcsl.cwiseProduct(isl);
-    const VecS rhosu = rcsu.cwiseProduct(isu);
-    VecC wl = Wl, wu = Wu, hl = rhol, hu = rhou;
+    c.itl = tl.cwiseInverse();
+    c.itu = tu.cwiseInverse();
+    c.isl = sl.cwiseInverse();
+    c.isu = su.cwiseInverse();
+    const VecC Wl = ml.cwiseProduct(laml.cwiseProduct(c.itl));
+    const VecC Wu = mu.cwiseProduct(lamu.cwiseProduct(c.itu));
+    const VecS Wsl = msl.cwiseProduct(lamsl.cwiseProduct(c.isl));
+    const VecS Wsu = msu.cwiseProduct(lamsu.cwiseProduct(c.isu));
     for (int j = 0; j < ns; ++j) {
       const int i = row(j);
       // soft slack elimination: d sl = -(rsl + rhol + rhosl + Wl dc) / (Zl + Wl + Wsl)
-      idl(j) = 1.0 / (wt.Zl(j) + Wl(i) + Wsl(j) + (1.0 - msl(j)));
-      idu(j) = 1.0 / (wt.Zu(j) + Wu(i) + Wsu(j) + (1.0 - msu(j)));
-      hl(i) -= msl(j) * Wl(i) * (rsl(j) + rhol(i) + rhosl(j)) * idl(j);
-      hu(i) -= msu(j) * Wu(i) * (rsu(j) + rhou(i) + rhosu(j)) * idu(j);
-      wl(i) -= msl(j) * Wl(i) * Wl(i) * idl(j);
-      wu(i) -= msu(j) * Wu(i) * Wu(i) * idu(j);
+      c.idl(j) = 1.0 / (wt.Zl(j) + Wl(i) + Wsl(j) + (1.0 - msl(j)));
+      c.idu(j) = 1.0 / (wt.Zu(j) + Wu(i) + Wsu(j) + (1.0 - msu(j)));
+    }
+    return c;
+  }
+
+  // Builds w and gamma for target complementarity sigma_mu (centring_terms says what `corrector`
+  // adds).
+  void linearise(double sigma_mu, bool corrector, const Weights& wt) noexcept {
+    const CentringTerms c = centring_terms(sigma_mu, corrector, wt);
+    const VecC Wl = ml.cwiseProduct(laml.cwiseProduct(c.itl));
+    const VecC Wu = mu.cwiseProduct(lamu.cwiseProduct(c.itu));
+    const VecC rhol = (c.rcl + laml.cwiseProduct(rgl)).cwiseProduct(c.itl);
+    const VecC rhou = (c.rcu + lamu.cwiseProduct(rgu)).cwiseProduct(c.itu);
+    const VecS rhosl = c.rcsl.cwiseProduct(c.isl);
+    const VecS rhosu = c.rcsu.cwiseProduct(c.isu);
+    VecC wl = Wl, wu = Wu, hl = rhol, hu = rhou;
+    for (int j = 0; j < ns; ++j) {
+      const int i = row(j);
+      hl(i) -= msl(j) * Wl(i) * (rsl(j) + rhol(i) + rhosl(j)) * c.idl(j);
+      hu(i) -= msu(j) * Wu(i) * (rsu(j) + rhou(i) + rhosu(j)) * c.idu(j);
+      wl(i) -= msl(j) * Wl(i) * Wl(i) * c.idl(j);
+      wu(i) -= msu(j) * Wu(i) * Wu(i) * c.idu(j);
     }
     w = wl + wu;
     gamma = lamu - laml + hl - hu;
   }
 
-  // Recovers the step of every inequality quantity from dc = J dz.
-  void recover(const VecC& dc) noexcept {
+  // Recovers the step of every inequality quantity from dc = J dz, for the linearisation that
+  // built w and gamma (the same sigma_mu, corrector and weights).
+  void recover(const VecC& dc, double sigma_mu, bool corrector, const Weights& wt) noexcept {
+    const CentringTerms c = centring_terms(sigma_mu, corrector, wt);
     for (int j = 0; j < ns; ++j) {
       const int i = row(j);
-      const double Wl = ml(i) * (laml(i) * itl(i)), Wu = mu(i) * (lamu(i) * itu(i));
-      const double rhol = (rcl(i) + laml(i) * rgl(i)) * itl(i);
-      const double rhou = (rcu(i) + lamu(i) * rgu(i)) * itu(i);
-      dsl(j) = -msl(j) * (rsl(j) + rhol + rcsl(j) * isl(j) + Wl * dc(i)) * idl(j);
-      dsu(j) = -msu(j) * (rsu(j) + rhou + rcsu(j) * isu(j) - Wu * dc(i)) * idu(j);
+      const double Wl = ml(i) * (laml(i) * c.itl(i)), Wu = mu(i) * (lamu(i) * c.itu(i));
+      const double rhol = (c.rcl(i) + laml(i) * rgl(i)) * c.itl(i);
+      const double rhou = (c.rcu(i) + lamu(i) * rgu(i)) * c.itu(i);
+      dsl(j) = -msl(j) * (rsl(j) + rhol + c.rcsl(j) * c.isl(j) + Wl * dc(i)) * c.idl(j);
+      dsu(j) = -msu(j) * (rsu(j) + rhou + c.rcsu(j) * c.isu(j) - Wu * dc(i)) * c.idu(j);
     }
     dtl = ml.cwiseProduct(dc + scatter(dsl) + rgl);
     dtu = mu.cwiseProduct(-dc + scatter(dsu) + rgu);
-    dlaml = -(rcl + laml.cwiseProduct(dtl)).cwiseProduct(itl);
-    dlamu = -(rcu + lamu.cwiseProduct(dtu)).cwiseProduct(itu);
-    dlamsl = -(rcsl + lamsl.cwiseProduct(dsl)).cwiseProduct(isl);
-    dlamsu = -(rcsu + lamsu.cwiseProduct(dsu)).cwiseProduct(isu);
+    dlaml = -(c.rcl + laml.cwiseProduct(dtl)).cwiseProduct(c.itl);
+    dlamu = -(c.rcu + lamu.cwiseProduct(dtu)).cwiseProduct(c.itu);
+    dlamsl = -(c.rcsl + lamsl.cwiseProduct(dsl)).cwiseProduct(c.isl);
+    dlamsu = -(c.rcsu + lamsu.cwiseProduct(dsu)).cwiseProduct(c.isu);
   }
 
   // Largest alpha <= a_max keeping every t, lam, s positive (masked entries have zero steps).

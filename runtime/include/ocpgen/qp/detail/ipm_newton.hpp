@@ -63,7 +63,7 @@ void RiccatiIpm<dm>::solve_newton(const OcpQp<dm>& qp) noexcept {
     // e_ is x_{k+1} - A x - B u - b, so the linearised dynamics give dx_{k+1} = A dx + B du - e
     const VecJ Jdz = stage_product(qp, k, du_[k], dx_[k]);
     dx_[k + 1] = Jdz.template head<nx>() - e_[k];
-    ineq_[k].recover(stage_rows(qp, k, dx_[k], du_[k], Jdz));
+    ineq_[k].recover(stage_rows(qp, k, dx_[k], du_[k], Jdz), sigma_mu_, corrector_, slack_weights(qp, k));
     Vec<nxp> Pdx;
     Pnext_[k].template unpack<nxp>(Pw_.data());
     linalg::gemv<nxp, nx, nxp, false>(Pw_.data(), dx_[k + 1].data(), Pdx.data());
@@ -73,7 +73,7 @@ void RiccatiIpm<dm>::solve_newton(const OcpQp<dm>& qp) noexcept {
     VecCN dc;
     for (int i = 0; i < dm.nbx; ++i) dc(i) = dx_[N](qp.idxbx[N](i));
     if constexpr (dm.ngN > 0) dc.template tail<dm.ngN>().noalias() = qp.CN * dx_[N];
-    ineqN_.recover(dc);
+    ineqN_.recover(dc, sigma_mu_, corrector_, terminal_slack_weights(qp));
   }
 }
 

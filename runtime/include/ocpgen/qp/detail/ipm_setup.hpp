@@ -60,6 +60,8 @@ void RiccatiIpm<dm>::clear_workspace() noexcept {
   for (auto& m : Lr_) m.setIdentity();
   for (auto& in : ineq_) in.clear_workspace();
   ineqN_.clear_workspace();
+  sigma_mu_ = 0.0;
+  corrector_ = false;
 }
 
 template <Dims dm>

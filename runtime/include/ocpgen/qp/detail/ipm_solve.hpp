@@ -16,6 +16,8 @@ bool RiccatiIpm<dm>::converged() const noexcept {
 // Every stage's inequalities linearised for the centring target sigma_mu.
 template <Dims dm>
 void RiccatiIpm<dm>::linearise(const OcpQp<dm>& qp, double sigma_mu, bool corrector) noexcept {
+  sigma_mu_ = sigma_mu;
+  corrector_ = corrector;
   for (int k = 0; k < N; ++k) ineq_[k].linearise(sigma_mu, corrector, slack_weights(qp, k));
   ineqN_.linearise(sigma_mu, corrector, terminal_slack_weights(qp));
 }
