@@ -17,11 +17,11 @@ targets=(
   model_parser_test model_errors_test model_lowering_test model_aircraft_test model_cpp_names_test
   model_builtins_test cli_test
   qp_aircraft_test qp_failure_modes_test qp_aircraft_rti_test qp_no_allocation_test qp_infeasibility_test
-  qp_residual_test
+  qp_residual_test qp_packed_symmetric_test
   integrator_sensitivity_test integrator_order_test integrator_stiffness_test integrator_history_test
   integrator_second_derivatives_test
   rti_lq_test rti_sqp_test rti_curvature_test rti_exact_hessian_test rti_failure_test
-  rti_closed_loop_test rti_allocation_test rti_nlp_layer_test
+  rti_closed_loop_test rti_allocation_test rti_nlp_layer_test rti_advanced_step_test
   generated_in_sync_test generated_aircraft_solver_test generated_fault_matrix_test
 )
 
