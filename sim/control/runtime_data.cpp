@@ -53,6 +53,7 @@ NodeData RuntimeData::node(double now, double node_time) const {
   for (int i = StateIndex::p; i < StateIndex::v; ++i) d.Q[i] *= w;
   d.Q_N = d.Q;
   d.R = nominal_R();
+  if (level_flight(now)) d.R[3] = level_flight_thrust_weight;
   d.Qbeta = scenario_.qbeta;
   if (!d.Qbeta && failure_known(now)) d.Qbeta = failure_qbeta;
   // A slack weight the file gives goes to every row of its family; absent, the model's stays.

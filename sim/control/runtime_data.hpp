@@ -18,6 +18,13 @@ Control nominal_R();
 // (docs/campaigns.md, measured over 30..3000).
 inline constexpr double failure_qbeta = 300.0;
 
+// The thrust setpoint's weight under the level-flight reference (nominal 1). That reference has no
+// speed: with the setpoint weighted at 1 the plan settles near 50 m/s, whose trim pitch (0.0995)
+// is the wings-level tolerance itself, so a plant with less lift than the model never came within
+// it. A lighter thrust weight lets the plan buy a smaller pitch with speed, up to the envelope's
+// backed-off airspeed (docs/campaigns.md, measured over 0.01..1).
+inline constexpr double level_flight_thrust_weight = 0.05;
+
 class RuntimeData {
  public:
   explicit RuntimeData(const Scenario& scenario);

@@ -71,7 +71,7 @@ TEST(RuntimeData, SideslipWeightRisesWhenTheFailureIsKnownUnlessTheFileSetsIt) {
   EXPECT_EQ(*RuntimeData(file_weight).node(9.0, 9.0).Qbeta, 2.0);
 }
 
-TEST(RuntimeData, LevelFlightFreesTheHeading) {
+TEST(RuntimeData, LevelFlightFreesTheHeadingAndTheSpeed) {
   const Scenario s = parse(
       "name f\nduration 20\nairspeed 50\narc left 150\nfailure aileron 8\nlevel-flight 8 0\n");
   const RuntimeData data(s);
@@ -87,6 +87,11 @@ TEST(RuntimeData, LevelFlightFreesTheHeading) {
                 StateIndex::omega})
     EXPECT_EQ(level.Q[i], q[i]) << "state " << i;
   EXPECT_EQ(level.Q_N, level.Q);
+  // Free speed too: the thrust setpoint's weight drops, the surface rates' weights stay.
+  EXPECT_EQ(circling.R, nominal_R());
+  EXPECT_EQ(level.R[3], level_flight_thrust_weight);
+  EXPECT_LT(level.R[3], nominal_R()[3]);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(level.R[i], nominal_R()[i]) << "control " << i;
 }
 
 TEST(RuntimeData, NodesFollowTheReferenceAtTheirOwnTimes) {
