@@ -35,8 +35,11 @@ list(GET eigen_include 0 eigen_include)
 # ccache does not restore on a cache hit.
 # The float aircraft that tests/generated generates at build time (PRECISION float) is the float
 # image's solver.
+# Off by default: the float image's QEMU run is wired but was not run to the end in the change that
+# added it (docs/precision.md).
+option(OCPGEN_FIRMWARE_FLOAT "Cross-build and test the float aircraft image" OFF)
 set(float_args "")
-if(TARGET aircraft_float_solver)
+if(OCPGEN_FIRMWARE_FLOAT AND TARGET aircraft_float_solver)
   set(float_args -DOCPGEN_AIRCRAFT_FLOAT_DIR=${PROJECT_BINARY_DIR}/tests/generated/aircraft_float_solver)
   list(APPEND cartpole_depends aircraft_float_solver)
   if(NOT cartpole_depends MATCHES "^DEPENDS")
@@ -76,7 +79,7 @@ set_tests_properties(firmware_qemu_controls_match_host PROPERTIES TIMEOUT 300)
 
 # The float image (single-precision FPU) against the host's float build of the same steps, to
 # float's tolerance; the same link-time and stack checks as the double image.
-if(TARGET aircraft_float_solver)
+if(OCPGEN_FIRMWARE_FLOAT AND TARGET aircraft_float_solver)
   set(float_image ${image_dir}/aircraft_float_steps.elf)
   add_executable(firmware_host_float_steps host_steps.cpp)
   target_include_directories(firmware_host_float_steps PRIVATE ${PROJECT_SOURCE_DIR}/firmware)

@@ -35,7 +35,8 @@ bool cholesky_in_place(Eigen::Matrix<Scalar, n, n>& a) noexcept {
 // flip's first RTI QP, tests/qp/data: one 1e-12 relative shift at one stage, after which the IPM
 // converges in the iterations it takes without rounding trouble). The shifted matrix only changes
 // the Newton step; the convergence test is on the unshifted residuals. In float the shifts are
-// 1e-5 d and 1e-3 d: about as many rounding units as double's first shifts.
+// 1e-5 d, 1e-3 d and 1e-1 d: the first about as many rounding units as double's, the last because
+// float's Riccati recursion loses H_uu's definiteness by more (the aircraft's first RTI QPs).
 template <int n, class Scalar>
 Scalar cholesky_shifted(const std::type_identity_t<Eigen::Matrix<Scalar, n, n>>& a, Eigen::Matrix<Scalar, n, n>& L) noexcept {
   constexpr bool single = std::is_same_v<Scalar, float>;
