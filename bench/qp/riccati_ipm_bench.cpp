@@ -57,10 +57,15 @@ void BM_AircraftStates(benchmark::State& state) {
         src.template topLeftCorner<n, (std::decay_t<decltype(dst)>::ColsAtCompileTime == nx ? n : 4)>();
     for (int i = n; i < nx; ++i) dst(i, i) = diagonal;
   };
+  auto pad_q = [&pad](const auto& src) {  // Q is stored packed: padded as a full matrix
+    Mat<nx, nx> q;
+    pad(q, src.full(), 1.0);
+    return q;
+  };
   qp->x0.setZero();
   qp->x0.template head<n>() = full->x0.template head<n>();
   for (int k = 0; k <= 20; ++k) {
-    pad(qp->Q[k], full->Q[k], 1.0);
+    qp->Q[k] = pad_q(full->Q[k]);
     qp->q[k].setZero();
     qp->q[k].template head<n>() = full->q[k].template head<n>();
     for (int i = 0; i < 4; ++i) qp->idxbx[k](i) = (full->idxbx[k](i) - 22 + n + nx) % nx;

@@ -68,6 +68,14 @@ TEST(SolverMemory, QpSolverHoldsOneCopyOfTheStageJacobianAndNoneOfTheHessian) {
   EXPECT_LT(sizeof(Ipm), sizeof(Solver::Qp) + 2 * hessian_blocks);
 }
 
+// Q_k is symmetric and stored once, as its lower triangle: 253 numbers per block for the aircraft
+// instead of 484 (the full blocks took 81 KB, the packed ones 42 KB).
+TEST(SolverMemory, QpDataHoldsTheSymmetricCostBlocksOnce) {
+  constexpr std::size_t triangle = M::nx * (M::nx + 1) / 2;
+  EXPECT_LE(sizeof(Solver::Qp::Q), (M::N + 1) * sizeof(double) * (triangle + 1));
+  EXPECT_LT(sizeof(Solver::Qp), 220'000u);
+}
+
 // The QP solver's own state, today about 181 KB (generic build): the Riccati cost matrices as
 // packed triangles (a full padded P per stage would add about 33 KB), the inequality state
 // without the terms that are formed again where read (they were 67 KB: the soft rows' lam / t,
@@ -87,8 +95,8 @@ TEST(SolverMemory, InequalityStateHoldsNoTermFormedAgain) {
   EXPECT_LE(sizeof(Ineq), 16 * row + 12 * soft + indices + 16);
 }
 
-// A bound on the whole object: today's figure (569,088 B, generic build) with little room, so
+// A bound on the whole object: today's figure (530,288 B, generic build) with little room, so
 // that growth is a decision. (What a 400 KB solver still needs: docs/firmware.md.)
-TEST(SolverMemory, SolverStaysWithinItsBudget) { EXPECT_LE(sizeof(Solver), 575'000u); }
+TEST(SolverMemory, SolverStaysWithinItsBudget) { EXPECT_LE(sizeof(Solver), 536'000u); }
 
 }  // namespace

@@ -84,7 +84,7 @@ FullSpaceQp to_full_space(const OcpQp<dm>& qp) {
       offset = qp.C[0] * x0;
     } else {
       const int x = L::x(k);
-      f.H.block(x, x, dm.nx, dm.nx) = qp.Q[k];
+      f.H.block(x, x, dm.nx, dm.nx) = qp.Q[k].full();
       f.H.block(u, x, dm.nu, dm.nx) = qp.S[k];
       f.H.block(x, u, dm.nx, dm.nu) = qp.S[k].transpose();
       f.c.segment(x, dm.nx) = qp.q[k];
@@ -113,7 +113,7 @@ FullSpaceQp to_full_space(const OcpQp<dm>& qp) {
     }
   }
   const int x = L::x(dm.N);
-  f.H.block(x, x, dm.nx, dm.nx) = qp.Q[dm.N];
+  f.H.block(x, x, dm.nx, dm.nx) = qp.Q[dm.N].full();
   f.c.segment(x, dm.nx) = qp.q[dm.N];
   for (int i = 0; i < dm.nbx; ++i) {
     f.zl(x + qp.idxbx[dm.N](i)) = detail::finite_or(qp.lbx[dm.N](i), -inf);

@@ -102,12 +102,18 @@ TEST(OcpQpFields, VisitorReachesEveryEntry) {
   auto sol = std::make_unique<OcpQpSolution<d>>();
   long entries = 0;
   for_each_field(*qp, [&](const FieldTag&, auto& v) {
-    v.setOnes();
-    entries += v.size();
+    if constexpr (requires { v.lower; }) {  // Q, a packed symmetric block
+      v.lower.setOnes();
+      entries += v.lower.size();
+    } else {
+      v.setOnes();
+      entries += v.size();
+    }
   });
-  const long stage = d.nx * d.nx + d.nx * d.nu + d.nx + d.nx * d.nx + d.nu * d.nx + d.nu * d.nu +
+  constexpr long q_entries = d.nx * (d.nx + 1) / 2;
+  const long stage = d.nx * d.nx + d.nx * d.nu + d.nx + q_entries + d.nu * d.nx + d.nu * d.nu +
                      d.nx + d.nu + 3 * d.nbx + 3 * d.nbu + d.ng * (d.nx + d.nu + 2) + 5 * d.ns;
-  const long terminal = d.nx * d.nx + d.nx + 3 * d.nbx + d.ngN * (d.nx + 2) + 5 * d.nsN;
+  const long terminal = q_entries + d.nx + 3 * d.nbx + d.ngN * (d.nx + 2) + 5 * d.nsN;
   EXPECT_EQ(entries, d.nx + d.N * stage + terminal);
   EXPECT_EQ(qp->CN.sum(), d.ngN * d.nx);
   EXPECT_EQ(qp->zuN.sum(), d.nsN);

@@ -43,7 +43,7 @@ namespace detail {
 // H (the node's curvature) += [Q S'; S R]; projected if asked; written back to the blocks.
 template <int nx, int nu, class Qm, class Sm, class Rm>
 bool add_to_stage_blocks(qp::Mat<nx + nu, nx + nu>& H, Qm& Q, Sm& S, Rm& R, Projection projection) noexcept {
-  H.template topLeftCorner<nx, nx>() += Q;
+  H.template topLeftCorner<nx, nx>() += Q.full();
   H.template bottomLeftCorner<nu, nx>() += S;
   H.template topRightCorner<nx, nu>() += S.transpose();
   H.template bottomRightCorner<nu, nu>() += R;
@@ -81,7 +81,7 @@ CurvatureAdded add_constraint_curvature(Qp& qp, const Sol& duals, const X& x, co
         qp::Mat<nx, nx> H;
         M::terminal_constraint_hessian(x[N].data(), p[N].data(), c.data(), H.data());
         if (!all_finite(H.data(), nx * nx)) return {out.added, out.projected, false};
-        H += qp.Q[N];
+        H += qp.Q[N].full();
         if (projection == Projection::indefinite_blocks && linalg::project_to_semidefinite(H)) out.projected = true;
         qp.Q[N] = H;
         out.added = true;

@@ -129,13 +129,15 @@ bool stage_cost_blocks(Qp& qp, int k, const double* x, const double* u, const do
   S.setZero();
   R.setZero();
   gauss_newton<ny, nw>(r, w, J, stage_residual_rows<M>(), [&](int a, int b, double t) {
-    if (a < nx && b < nx) Q(a, b) += t;
+    if (a < nx && b < nx) {
+      if (a >= b) Q(a, b) += t;  // Q is packed: (a, b) and (b, a) are one entry
+    }
     else if (a >= nx && b < nx) S(a - nx, b) += t;
     else if (a >= nx) R(a - nx, b - nx) += t;
   }, g);
   qp.q[k] = g.template head<nx>();
   qp.r[k] = g.template tail<nu>();
-  Q.diagonal().array() += regularisation;
+  Q.add_to_diagonal(regularisation);
   R.diagonal().array() += regularisation;
   return all_finite(r.data(), ny) && all_finite(J.data(), ny * nw) && all_finite(w.data(), ny);
 }
@@ -150,9 +152,11 @@ bool terminal_cost_blocks(Qp& qp, const double* x, const double* p, double regul
   M::terminal_weights(p, w.data());
   auto& Q = qp.Q[N];
   Q.setZero();
-  gauss_newton<nyN, nx>(r, w, Jx, terminal_residual_rows<M>(), [&](int a, int b, double t) { Q(a, b) += t; },
+  gauss_newton<nyN, nx>(r, w, Jx, terminal_residual_rows<M>(), [&](int a, int b, double t) {
+    if (a >= b) Q(a, b) += t;
+  },
                         qp.q[N]);
-  Q.diagonal().array() += regularisation;
+  Q.add_to_diagonal(regularisation);
   return all_finite(r.data(), nyN) && all_finite(Jx.data(), nyN * nx) && all_finite(w.data(), nyN);
 }
 

@@ -18,6 +18,8 @@
 #include <array>
 #include <type_traits>
 
+#include "ocpgen/linalg/packed_symmetric.hpp"
+
 namespace ocpgen::qp {
 
 // Structural type, so that it can be a template parameter: OcpQp<Dims{20, 22, 4, ...}>.
@@ -50,8 +52,10 @@ struct OcpQp {
   std::array<Mat<dm.nx, dm.nx>, dm.N> A;
   std::array<Mat<dm.nx, dm.nu>, dm.N> B;
   std::array<Vec<dm.nx>, dm.N> b;
-  // cost: Q, q at k = 0..N; S, R, r at k = 0..N-1
-  std::array<Mat<dm.nx, dm.nx>, dm.N + 1> Q;
+  // cost: Q, q at k = 0..N; S, R, r at k = 0..N-1. Q is symmetric and kept as its packed lower
+  // triangle (linalg/packed_symmetric.hpp: Q[k](i, j) reads and writes the one entry of (i, j) and
+  // (j, i); Q[k].full() is the full matrix), 253 instead of 484 numbers for nx = 22
+  std::array<linalg::PackedSymmetric<dm.nx>, dm.N + 1> Q;
   std::array<Mat<dm.nu, dm.nx>, dm.N> S;
   std::array<Mat<dm.nu, dm.nu>, dm.N> R;
   std::array<Vec<dm.nx>, dm.N + 1> q;

@@ -139,7 +139,7 @@ class RiccatiIpm {
   void take_step(double alpha) noexcept;
   bool converged() const noexcept;
   bool predictor_corrector(const OcpQp<dm>& qp) noexcept;
-  void export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) const noexcept;
+  void export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexcept;
 
   IpmOptions options_;
   IpmStats stats_;
@@ -171,8 +171,9 @@ class RiccatiIpm {
   std::array<VecZ, N> f0_;
   VecX f0N_;
   // Riccati cost matrices: P_{k+1} of stage k packed, the one the factorisation is on in full
-  // (rows padded to nxp) and P_{k+1} e_k, the backward sweep's only use of P, formed by the
-  // factorisation (e does not change between predictor and corrector)
+  // (rows padded to nxp; outside the factorisation and the forward sweep it holds the unpacked
+  // Q_k where the gradient and the objective read it) and P_{k+1} e_k, the backward sweep's only
+  // use of P, formed by the factorisation (e does not change between predictor and corrector)
   std::array<linalg::PackedSymmetric<nx>, N> Pnext_;
   Mat<nxp, nx> Pw_;
   std::array<VecX, N> Pe_;

@@ -27,7 +27,7 @@ void RiccatiIpm<dm>::load_stage(const OcpQp<dm>& qp, int k) noexcept {
   }
   H_.template topRows<nu>() << qp.R[k], qp.S[k];
   H_.template block<nx, nu>(xo, 0) = qp.S[k].transpose();
-  H_.template block<nx, nx>(xo, nu) = qp.Q[k];
+  qp.Q[k].template unpack<nzp>(H_.data() + xo + nzp * nu);
 }
 
 // P_N = Q_N + C_N' diag(w) C_N + box weights, into Pw_ (its padding rows stay zero) and packed.
@@ -35,7 +35,7 @@ template <Dims dm>
 void RiccatiIpm<dm>::terminal_cost_matrix(const OcpQp<dm>& qp) noexcept {
   const auto& w = ineqN_.w;
   auto P = Pw_.template topRows<nx>();
-  P = qp.Q[N];
+  qp.Q[N].template unpack<nxp>(Pw_.data());
   if constexpr (dm.ngN > 0) {
     const Mat<dm.ngN, nx> WC = w.template tail<dm.ngN>().asDiagonal() * qp.CN;
     // lazy: the general product's packing set-up costs more than the 22 x 7 x 22 arithmetic

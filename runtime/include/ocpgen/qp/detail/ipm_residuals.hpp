@@ -42,7 +42,8 @@ void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
   stat = std::max(stat, ineqN_.slack_stationarity_max());
   {
     const VecCN dual = ineqN_.lamu - ineqN_.laml;
-    f0N_.noalias() = qp.Q[N] * x_[N];
+    qp.Q[N].template unpack<nxp>(Pw_.data());  // free until the factorisation
+    f0N_.noalias() = Pw_.template topRows<nx>() * x_[N];
     f0N_ += qp.q[N];
     VecX rx = -pi_[N - 1];
     if constexpr (dm.ngN > 0) rx.noalias() += qp.CN.transpose() * dual.template tail<dm.ngN>();
@@ -106,9 +107,10 @@ void RiccatiIpm<dm>::stage_cost_gradient(const OcpQp<dm>& qp, int k) noexcept {
     fu += qp.R[k].col(l) * u_[k](l);
     fx += qp.S[k].row(l).transpose() * u_[k](l);
   }
+  qp.Q[k].template unpack<nxp>(Pw_.data());  // free until the factorisation
   for (int l = 0; l < nx; ++l) {
     fu += qp.S[k].col(l) * x_[k](l);
-    fx += qp.Q[k].col(l) * x_[k](l);
+    fx += Pw_.col(l).template head<nx>() * x_[k](l);
   }
   f0_[k].template head<nu>() = fu + qp.r[k];
   f0_[k].template tail<nx>() = fx + qp.q[k];

@@ -42,7 +42,7 @@ void RiccatiIpm<dm>::take_step(double alpha) noexcept {
 }
 
 template <Dims dm>
-void RiccatiIpm<dm>::export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) const noexcept {
+void RiccatiIpm<dm>::export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexcept {
   double obj = 0.0;
   for (int k = 0; k < N; ++k) {
     const auto& in = ineq_[k];
@@ -60,7 +60,8 @@ void RiccatiIpm<dm>::export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol
     sol.su[k] = in.reported_su();
     sol.lam_sl[k] = in.msl.cwiseProduct(in.lamsl);
     sol.lam_su[k] = in.msu.cwiseProduct(in.lamsu);
-    obj += 0.5 * x_[k].dot(qp.Q[k] * x_[k]) + u_[k].dot(qp.S[k] * x_[k]) +
+    qp.Q[k].template unpack<nxp>(Pw_.data());  // the factorisation's workspace, free here
+    obj += 0.5 * x_[k].dot(Pw_.template topRows<nx>() * x_[k]) + u_[k].dot(qp.S[k] * x_[k]) +
            0.5 * u_[k].dot(qp.R[k] * u_[k]) + qp.q[k].dot(x_[k]) + qp.r[k].dot(u_[k]) +
            in.slack_cost(slack_weights(qp, k));
   }
@@ -74,7 +75,9 @@ void RiccatiIpm<dm>::export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol
   sol.suN = ineqN_.reported_su();
   sol.lam_slN = ineqN_.msl.cwiseProduct(ineqN_.lamsl);
   sol.lam_suN = ineqN_.msu.cwiseProduct(ineqN_.lamsu);
-  obj += 0.5 * x_[N].dot(qp.Q[N] * x_[N]) + qp.q[N].dot(x_[N]) + ineqN_.slack_cost(terminal_slack_weights(qp));
+  qp.Q[N].template unpack<nxp>(Pw_.data());
+  obj += 0.5 * x_[N].dot(Pw_.template topRows<nx>() * x_[N]) + qp.q[N].dot(x_[N]) +
+         ineqN_.slack_cost(terminal_slack_weights(qp));
   sol.objective = obj;
 }
 
