@@ -13,8 +13,8 @@ if(TARGET sim_campaign)
                   LIBS nlohmann_json::nlohmann_json)
   add_dependencies(flight_campaign_cli_test flight_sim)
   # Small campaigns under wind, model error and noise (docs/campaigns.md), failing on a run that does
-  # not complete its scenario's checks. The U-turn and the aileron failure complete every draw and
-  # run with the suite; the other scenarios do not yet (docs/campaigns.md, "Results"), so all five
+  # not complete its scenario's checks. The U-turn and the aileron failure complete (nearly) every
+  # draw and run with the suite; the other scenarios do not yet (docs/campaigns.md, "Results"), so all five
   # run under the label `campaign`, outside the suite: `ctest --test-dir build -L campaign`.
   foreach(campaign IN ITEMS uturn aileron-failure all)
     add_test(NAME flight_campaign_smoke_${campaign}
