@@ -270,7 +270,7 @@ class OcpNlp final : public Ipopt::TNLP {
   template <int rows, int cols>
   static double least_squares(const std::array<double, rows>& r, const std::array<double, rows>& weights,
                               const std::array<double, rows * cols>& jac, int first, double* grad) {
-    const double f = nlp::least_squares<rows>(Eigen::Map<const qp::Vec<rows>>(r.data()),
+    const double f = nlp::least_squares<rows, double>(Eigen::Map<const qp::Vec<rows>>(r.data()),
                                               Eigen::Map<const qp::Vec<rows>>(weights.data()));
     if (grad != nullptr)
       for (int c = 0; c < cols; ++c)
