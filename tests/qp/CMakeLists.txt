@@ -9,3 +9,5 @@ ocpgen_add_test(qp_no_allocation_test SOURCES no_allocation_test.cpp
 ocpgen_add_test(qp_infeasibility_test SOURCES infeasibility_test.cpp LIBS ocpgen::runtime)
 ocpgen_add_test(qp_residual_test SOURCES ocp_qp_residual_test.cpp LIBS ocpgen::runtime)
 ocpgen_add_test(qp_packed_symmetric_test SOURCES packed_symmetric_test.cpp LIBS ocpgen::runtime)
+ocpgen_add_test(qp_partial_condensing_test SOURCES partial_condensing_test.cpp
+                LIBS ocpgen::runtime ocpgen_allocation_counter)
