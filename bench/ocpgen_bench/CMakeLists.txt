@@ -35,7 +35,8 @@ ocpgen_bench_aircraft_solver(50)
 ocpgen_bench_aircraft_solver(100)
 
 add_executable(ocpgen_bench main.cpp uturn_flight.cpp rti_aircraft.cpp rti_aircraft_n50.cpp rti_aircraft_n100.cpp
-                            qp.cpp ipopt_solve.cpp callgrind_phases.cpp)
+                            qp.cpp ipopt_solve.cpp callgrind_phases.cpp
+                            qp_condensed.cpp)
 target_include_directories(ocpgen_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/qp ${PROJECT_SOURCE_DIR}/bench/qp)
 target_link_libraries(ocpgen_bench PRIVATE aircraft_solver bench_aircraft_n50_solver bench_aircraft_n100_solver
                                            sim_run ocpgen_reference benchmark::benchmark)
