@@ -139,13 +139,17 @@ class RiccatiIpm {
   void take_step(double alpha) noexcept;
   bool converged() const noexcept;
   bool predictor_corrector(const OcpQp<dm>& qp) noexcept;
-  void export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) const noexcept;
+  void export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexcept;
 
   IpmOptions options_;
   IpmStats stats_;
   double n_ineq_ = 0.0;
   double data_size_ = 1.0;         // max(1, |x0|, |b|, finite bounds), set by load
   double ray_residual_ = 0.0;      // l1 norm of J' y in (u, x) at the iterate (evaluate_residuals)
+  // the latest linearise's centring target and whether it was the corrector's: the forward
+  // sweep's recover forms the same terms again from them (stage_inequalities.hpp)
+  double sigma_mu_ = 0.0;
+  bool corrector_ = false;
   // Nothing of the QP is copied per stage: the products read A, B, C, D, Q, S, R in place. Only
   // the Riccati step of one stage at a time stacks its data in z = [u; x], rows in the layout of
   // nzp (x from row xo, the other rows zero), for the register-blocked product
@@ -167,8 +171,9 @@ class RiccatiIpm {
   std::array<VecZ, N> f0_;
   VecX f0N_;
   // Riccati cost matrices: P_{k+1} of stage k packed, the one the factorisation is on in full
-  // (rows padded to nxp) and P_{k+1} e_k, the backward sweep's only use of P, formed by the
-  // factorisation (e does not change between predictor and corrector)
+  // (rows padded to nxp; outside the factorisation and the forward sweep it holds the unpacked
+  // Q_k where the gradient and the objective read it) and P_{k+1} e_k, the backward sweep's only
+  // use of P, formed by the factorisation (e does not change between predictor and corrector)
   std::array<linalg::PackedSymmetric<nx>, N> Pnext_;
   Mat<nxp, nx> Pw_;
   std::array<VecX, N> Pe_;
