@@ -48,7 +48,7 @@ StageDynamics<dm> stage_dynamics(const OcpQp<dm>& qp, int k) noexcept {
   return {qp.A[k], qp.B[k], qp.b[k]};
 }
 
-// Q is returned by value: its storage (full or packed) is the QP's business.
+// Q is returned by value, unpacked from the QP's packed triangle.
 template <Dims dm>
 struct StageCost {
   Mat<dm.nx, dm.nx> Q;
@@ -59,7 +59,7 @@ struct StageCost {
 };
 template <Dims dm>
 StageCost<dm> stage_cost(const OcpQp<dm>& qp, int k) noexcept {
-  return {qp.Q[k], qp.S[k], qp.R[k], qp.q[k], qp.r[k]};
+  return {qp.Q[k].full(), qp.S[k], qp.R[k], qp.q[k], qp.r[k]};
 }
 template <Dims dm>
 struct TerminalCost {
@@ -68,7 +68,7 @@ struct TerminalCost {
 };
 template <Dims dm>
 TerminalCost<dm> terminal_cost(const OcpQp<dm>& qp) noexcept {
-  return {qp.Q[dm.N], qp.q[dm.N]};
+  return {qp.Q[dm.N].full(), qp.q[dm.N]};
 }
 
 template <Dims dm>
