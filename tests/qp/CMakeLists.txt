@@ -13,3 +13,5 @@ ocpgen_add_test(qp_packed_symmetric_test SOURCES packed_symmetric_test.cpp LIBS 
 # proves no float operand is widened to double on the way (docs/precision.md).
 ocpgen_add_test(qp_float_precision_test SOURCES float_precision_test.cpp LIBS ocpgen::runtime)
 target_compile_options(qp_float_precision_test PRIVATE -Wdouble-promotion)
+ocpgen_add_test(qp_partial_condensing_test SOURCES partial_condensing_test.cpp
+                LIBS ocpgen::runtime ocpgen_allocation_counter)
