@@ -52,7 +52,7 @@ const std::vector<std::string_view> api_names = {
     "feedback", "shift", "sqp", "kkt_residual", "Nlp", "nlp", "sqp_options", "sqp_stats", "sqp_", "initialize", "initialized", "initialized_", "default_control",
     "start_at", "Base",
     "Model", "Solver", "StateIndex", "ControlIndex", "SoftRowIndex", "TerminalSoftRowIndex", "NodeData",
-    "to_parameters", "from_parameters", "ocpgen", "std", "Eigen"};
+    "to_parameters", "from_parameters", "Scalar", "ocpgen", "std", "Eigen"};
 
 template <std::size_t n>
 bool among(const std::string_view (&list)[n], const std::string& name) {

@@ -77,7 +77,7 @@ TEST(EmitFunction, SharesSubexpressionsDropsDeadNodesAndNamesTemporaries) {
 TEST(EmitFunction, FloatPrecisionSpellsEveryScalarAsFloat) {
   Graph g;
   CppFunction f = small(g);
-  const Expr x = g.variable("x0");
+  const Expr x = f.inputs[0].symbols[0];  // x0
   f.outputs[0].entries.push_back(lt(x, 0.5));
   f.precision = ocp::Precision::float_;
   const std::string text = emit_function(f);

@@ -55,7 +55,8 @@ endif()
 
 run(COMMAND ${CMAKE_COMMAND} -S ${consumer} -B ${WORK_DIR}/float -DCMAKE_PREFIX_PATH=${prefix}
             -DCONSUMER_PRECISION=half EXPECT_FAILURE OUTPUT refused)
-if(NOT refused MATCHES "PRECISION must be double or float, not 'half'")
+# CMake wraps the message's lines: match across the break.
+if(NOT refused MATCHES "PRECISION must be double or float,[ \n]+not 'half'")
   message(FATAL_ERROR "PRECISION half was not refused clearly:\n${refused}")
 endif()
 

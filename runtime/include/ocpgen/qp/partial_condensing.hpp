@@ -110,6 +110,8 @@ SoftRows<dm.ns> soft_rows(const OcpQp<dm>& qp, int k) noexcept {
 template <Dims dm, int M, class Scalar = double>
 class PartialCondensing {
  public:
+  static_assert(dm.precision == Precision::double_,
+                "partial condensing is double only so far: its sizes and gathers do not carry Dims::precision");
   static constexpr Dims cdm = condensed_dims<dm, M>();
   static constexpr int nx = dm.nx, nu = dm.nu, nU = cdm.nu;
   using FullQp = OcpQp<dm>;
