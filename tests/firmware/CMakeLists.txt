@@ -58,47 +58,53 @@ ExternalProject_Add(ocpgen_firmware_image
 set(image ${image_dir}/aircraft_steps.elf)
 set(objects ${image_dir}/CMakeFiles/aircraft_steps.dir ${image_dir}/CMakeFiles/aircraft_firmware.dir)
 
-# Same solver, same steps, host build (portable flags, as tests/generated).
-add_executable(firmware_host_steps host_steps.cpp)
-target_include_directories(firmware_host_steps PRIVATE ${PROJECT_SOURCE_DIR}/firmware)
-target_link_libraries(firmware_host_steps PRIVATE aircraft_solver)
-target_compile_options(firmware_host_steps PRIVATE -fno-exceptions -fno-rtti)
-ocpgen_warnings(firmware_host_steps)
+# An image of the steps and its checks: the same steps on the host (portable flags, as
+# tests/generated) built from host_steps.cpp against SOLVER; the image free of heap, exception
+# and RTTI support; u0 under QEMU equal to the host's (to TOLERANCE when given); the default
+# path's worst-case stack over STACK_OBJECTS within 8 KB.
+function(add_firmware_steps_checks)
+  cmake_parse_arguments(arg "" "IMAGE;HOST;SOLVER;TOLERANCE;SYMBOLS_TEST;QEMU_TEST;STACK_TEST"
+                        "DEFINITIONS;STACK_OBJECTS" ${ARGN})
+  add_executable(${arg_HOST} host_steps.cpp)
+  target_include_directories(${arg_HOST} PRIVATE ${PROJECT_SOURCE_DIR}/firmware)
+  if(arg_DEFINITIONS)
+    target_compile_definitions(${arg_HOST} PRIVATE ${arg_DEFINITIONS})
+  endif()
+  target_link_libraries(${arg_HOST} PRIVATE ${arg_SOLVER})
+  target_compile_options(${arg_HOST} PRIVATE -fno-exceptions -fno-rtti)
+  ocpgen_warnings(${arg_HOST})
+  set(tolerance)
+  if(arg_TOLERANCE)
+    set(tolerance --tolerance ${arg_TOLERANCE})
+  endif()
+  add_test(NAME ${arg_SYMBOLS_TEST}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/image_symbols.py
+            --nm ${OCPGEN_ARM_NM} --readelf ${OCPGEN_ARM_READELF} --objects ${image_dir}/CMakeFiles ${arg_IMAGE})
+  add_test(NAME ${arg_QEMU_TEST}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_with_qemu.py
+            --qemu ${OCPGEN_QEMU_ARM} --image ${arg_IMAGE} --host $<TARGET_FILE:${arg_HOST}>
+            --size ${OCPGEN_ARM_SIZE} ${tolerance})
+  add_test(NAME ${arg_STACK_TEST}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/worst_stack.py
+            --limit 8192 ${arg_STACK_OBJECTS})
+  set_tests_properties(${arg_QEMU_TEST} PROPERTIES TIMEOUT 300)
+endfunction()
 
-add_test(NAME firmware_image_has_no_heap_exceptions_or_rtti
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/image_symbols.py
-          --nm ${OCPGEN_ARM_NM} --readelf ${OCPGEN_ARM_READELF} --objects ${image_dir}/CMakeFiles ${image})
-add_test(NAME firmware_qemu_controls_match_host
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_with_qemu.py
-          --qemu ${OCPGEN_QEMU_ARM} --image ${image} --host $<TARGET_FILE:firmware_host_steps>
-          --size ${OCPGEN_ARM_SIZE})
-add_test(NAME firmware_default_path_stack_within_8k
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/worst_stack.py
-          --limit 8192 ${objects})
-set_tests_properties(firmware_qemu_controls_match_host PROPERTIES TIMEOUT 300)
+add_firmware_steps_checks(IMAGE ${image} HOST firmware_host_steps SOLVER aircraft_solver
+  SYMBOLS_TEST firmware_image_has_no_heap_exceptions_or_rtti
+  QEMU_TEST firmware_qemu_controls_match_host
+  STACK_TEST firmware_default_path_stack_within_8k STACK_OBJECTS ${objects})
 
 # The float image (single-precision FPU) against the host's float build of the same steps, to
 # float's tolerance; the same link-time and stack checks as the double image.
 if(OCPGEN_FIRMWARE_FLOAT AND TARGET aircraft_float_solver)
-  set(float_image ${image_dir}/aircraft_float_steps.elf)
-  add_executable(firmware_host_float_steps host_steps.cpp)
-  target_include_directories(firmware_host_float_steps PRIVATE ${PROJECT_SOURCE_DIR}/firmware)
-  target_compile_definitions(firmware_host_float_steps PRIVATE OCPGEN_STEPS_SOLVER=aircraft_f
-                                                               [[OCPGEN_STEPS_HEADER="aircraft_f_solver.hpp"]])
-  target_link_libraries(firmware_host_float_steps PRIVATE aircraft_float_solver)
-  target_compile_options(firmware_host_float_steps PRIVATE -fno-exceptions -fno-rtti)
-  ocpgen_warnings(firmware_host_float_steps)
-  add_test(NAME firmware_float_image_has_no_heap_exceptions_or_rtti
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/image_symbols.py
-            --nm ${OCPGEN_ARM_NM} --readelf ${OCPGEN_ARM_READELF} --objects ${image_dir}/CMakeFiles ${float_image})
-  add_test(NAME firmware_qemu_float_controls_match_host_float
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_with_qemu.py
-            --qemu ${OCPGEN_QEMU_ARM} --image ${float_image} --host $<TARGET_FILE:firmware_host_float_steps>
-            --size ${OCPGEN_ARM_SIZE} --tolerance 1e-3)
-  add_test(NAME firmware_float_default_path_stack_within_8k
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/worst_stack.py
-            --limit 8192 ${image_dir}/CMakeFiles/aircraft_float_steps.dir ${image_dir}/CMakeFiles/aircraft_f_firmware.dir)
-  set_tests_properties(firmware_qemu_float_controls_match_host_float PROPERTIES TIMEOUT 300)
+  add_firmware_steps_checks(IMAGE ${image_dir}/aircraft_float_steps.elf HOST firmware_host_float_steps
+    SOLVER aircraft_float_solver TOLERANCE 1e-3
+    DEFINITIONS OCPGEN_STEPS_SOLVER=aircraft_f [[OCPGEN_STEPS_HEADER="aircraft_f_solver.hpp"]]
+    SYMBOLS_TEST firmware_float_image_has_no_heap_exceptions_or_rtti
+    QEMU_TEST firmware_qemu_float_controls_match_host_float
+    STACK_TEST firmware_float_default_path_stack_within_8k
+    STACK_OBJECTS ${image_dir}/CMakeFiles/aircraft_float_steps.dir ${image_dir}/CMakeFiles/aircraft_f_firmware.dir)
 endif()
 
 # The aircraft and the cart-pole in one image through their C interfaces (firmware/two_solvers_main.c),
