@@ -9,6 +9,7 @@
 // copyable (Eigen's fixed-size matrices define their own copy constructor): copies are made by
 // its copy assignment, and since no member points into the object, a copy is an independent
 // solver (checked by ocpgen_bench --check: point_checks.hpp).
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -20,10 +21,12 @@
 
 namespace ocpgen::bench {
 
-// The RTI schemes the points are replayed with (RtiOptions::scheme): each has its own replay,
-// since the scheme decides the iterate every later step starts from. The measured states are the
-// standard scheme's closed loop's in both.
-enum class RtiVariant { standard, advanced_step };
+// The RTI schemes the points are replayed with (RtiOptions::scheme), each with the options' QP
+// start or a cold one (RtiOptions::qp_warm_start): each has its own replay,
+// since the options decide the iterate every later step starts from. The measured states are the
+// standard scheme's closed loop's in all.
+enum class RtiVariant { standard, advanced_step, standard_cold_qp, advanced_step_cold_qp };
+inline constexpr int rti_variants = 4;
 
 template <class Solver>
 class RepresentativePoints {
@@ -36,12 +39,10 @@ class RepresentativePoints {
 
   // Replayed on first use.
   static const RepresentativePoints& get(RtiVariant variant = RtiVariant::standard) {
-    if (variant == RtiVariant::advanced_step) {
-      static const RepresentativePoints advanced_step(RtiVariant::advanced_step);
-      return advanced_step;
-    }
-    static const RepresentativePoints standard(RtiVariant::standard);
-    return standard;
+    static std::array<std::unique_ptr<const RepresentativePoints>, rti_variants> replays;
+    auto& replay = replays[static_cast<std::size_t>(variant)];
+    if (!replay) replay.reset(new RepresentativePoints(variant));
+    return *replay;
   }
 
   static constexpr int size() { return points; }
@@ -93,7 +94,11 @@ class RepresentativePoints {
 
   // The scheme's options on a fresh solver.
   static void configure(Solver& solver, RtiVariant variant) {
-    solver.options().scheme = variant == RtiVariant::advanced_step ? RtiScheme::advanced_step : RtiScheme::standard;
+    const bool advanced = variant == RtiVariant::advanced_step || variant == RtiVariant::advanced_step_cold_qp;
+    solver.options().scheme = advanced ? RtiScheme::advanced_step : RtiScheme::standard;
+    // the options' own QP start otherwise: the N = 20 replay must be the closed loop's (--check)
+    if (variant == RtiVariant::standard_cold_qp || variant == RtiVariant::advanced_step_cold_qp)
+      solver.options().qp_warm_start = false;
   }
 
   std::vector<std::unique_ptr<Solver>> before_, prepared_;

@@ -11,6 +11,8 @@ void register_rti_aircraft() {
   register_rti<::aircraft::Solver>("aircraft");
   register_integrator<::aircraft::Solver>("aircraft");
   register_rti<::aircraft::Solver>("aircraft_advanced_step", RtiVariant::advanced_step);
+  register_rti<::aircraft::Solver>("aircraft_cold_qp", RtiVariant::standard_cold_qp);
+  register_rti<::aircraft::Solver>("aircraft_advanced_step_cold_qp", RtiVariant::advanced_step_cold_qp);
 }
 
 int check_rti_aircraft() {

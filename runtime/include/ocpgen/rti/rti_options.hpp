@@ -22,6 +22,16 @@ struct RtiOptions {
   // A QP stopped by its cap with a finite iterate is still used (the status says max_iterations);
   // false treats it as a failure (the safe control is returned and the iterate is kept).
   bool accept_capped_qp = true;
+  // The RTI's QP starts from the last accepted QP solution's multipliers and slacks, shifted one
+  // stage with the iterate (nlp/iterate.hpp), and a zero step, instead of the IPM's cold start;
+  // multipliers and slacks raised to at least qp_warm_start_floor (IpmOptions::warm_start_floor:
+  // a floor of 1e-1 keeps the worst QP near the cold start's iterations where a change of the
+  // active set makes the shifted multipliers a poor start; docs/rti.md).
+  // Cold whenever the iterate holds no such solution (the first step, a guess set, a failed
+  // feedback, a reseat), and a warm QP that is not usable is solved again cold before the Hessian
+  // ladder (docs/rti.md, "Warm-started QP").
+  bool qp_warm_start = true;
+  double qp_warm_start_floor = 1e-1;
   double hessian_regularisation = 0.0;  // added to diag(Q), diag(R) of the Gauss-Newton Hessian
   // constraint_curvature adds the path rows' curvature, weighted by the last QP's multipliers, to
   // the Gauss-Newton Hessian in preparation() (nlp/hessian.hpp; exact acts as it here: the RTI

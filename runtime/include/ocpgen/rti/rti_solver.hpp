@@ -16,6 +16,7 @@
 #include "ocpgen/nlp/ocp_nlp.hpp"
 #include "ocpgen/nlp/regularisation.hpp"
 #include "ocpgen/rti/advanced_step.hpp"
+#include "ocpgen/rti/qp_warm_start.hpp"
 #include "ocpgen/rti/rti_options.hpp"
 #include "ocpgen/status.hpp"
 
@@ -86,18 +87,24 @@ class RtiSolver {
   RtiOptions options_;
   RtiStats stats_;
   AdvancedStep<M> advanced_;
+  // The iterate's multipliers are the last accepted QP solution's, shifted with it: a warm start
+  // for the next QP (RtiOptions::qp_warm_start). False after a guess was set, a failed feedback
+  // and a reseat, whose multipliers belong to no QP of this iterate.
+  bool warm_multipliers_ = false;
 };
 
 template <OcpModel M>
 void RtiSolver<M>::set_state_guess(int k, const State& x) noexcept {
   nlp_.iterate.x[k] = x;
   nlp_.state.iterate_moved();
+  warm_multipliers_ = false;
 }
 
 template <OcpModel M>
 void RtiSolver<M>::set_control_guess(int k, const Control& u) noexcept {
   nlp_.iterate.u[k] = u;
   nlp_.state.iterate_moved();
+  warm_multipliers_ = false;
 }
 
 template <OcpModel M>
@@ -146,19 +153,36 @@ Status RtiSolver<M>::feedback(const State& x0, Control& u0) noexcept {
     nlp_.state.iterate_moved();  // the QP belongs to the previous iterate now
     u0 = it.u[0];
   }
+  warm_multipliers_ = Nlp::usable(s, options_.accept_capped_qp);
   if (advanced) advanced_.applied(x0, u0);
   stats_.feedback_time = elapsed_since(start);
   return finish(s);
 }
 
-// The QP, again with the next safer Hessian while it fails (nlp/regularisation.hpp).
+// The QP, warm-started if RtiOptions::qp_warm_start says so and the iterate holds a solution,
+// again cold if that is not usable, then with the next safer Hessian while it fails
+// (nlp/regularisation.hpp). A warm solve starts from the iterate's multipliers and slacks and a
+// zero step; the IPM's warm-start options are restored after each solve, since the SQP solves its
+// QPs with the same solver.
 template <OcpModel M>
 Status RtiSolver<M>::solve_feedback_qp(const State& x0) noexcept {
-  const auto solve = [&] { return nlp_.solve_qp(x0, options_.qp_max_iterations, options_.accept_capped_qp, stats_); };
-  Status s = solve();
+  qp::IpmOptions& o = nlp_.ipm.options();
+  const auto solve = [&](bool warm) {
+    const qp::IpmOptions saved = o;
+    if (warm) detail::seed_shifted_solution(nlp_.iterate, nlp_.qp_solution);
+    o.warm_start = warm;
+    if (warm) o.warm_start_floor = options_.qp_warm_start_floor;
+    const Status s = nlp_.solve_qp(x0, options_.qp_max_iterations, options_.accept_capped_qp, stats_);
+    o.warm_start = saved.warm_start;
+    o.warm_start_floor = saved.warm_start_floor;
+    return s;
+  };
+  const bool warm = options_.qp_warm_start && warm_multipliers_;
+  Status s = solve(warm);
+  if (warm && !Nlp::usable(s, options_.accept_capped_qp)) s = solve(false);
   while (!Nlp::usable(s, options_.accept_capped_qp) &&
          nlp::weaken_hessian(nlp_, options_.hessian_regularisation, stats_))
-    s = solve();
+    s = solve(false);
   return s;
 }
 
@@ -184,6 +208,7 @@ Status RtiSolver<M>::prepare_for_feedback(const State& x0) noexcept {
   // backwards).
   ++stats_.iterate_resets;
   nlp_.reseat(x0);
+  warm_multipliers_ = false;
   return preparation();
 }
 
