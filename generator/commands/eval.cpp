@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "commands/commands.hpp"
 #include "expr/evaluator.hpp"
@@ -93,6 +94,57 @@ std::vector<double> parameter_values(const ocp::Problem& problem, const std::vec
   return p;
 }
 
+// The entries of one --print name: a let, else a state, control or parameter of that name.
+std::vector<expr::Expr> printed_entries(const ocp::Problem& problem, const std::string& name) {
+  std::vector<std::string> known;
+  for (const auto& [let, e] : problem.named) {
+    if (let == name) return e;
+    known.push_back(let);
+  }
+  auto find = [&](const auto& symbols, const std::vector<expr::Expr>& flat) -> std::optional<std::vector<expr::Expr>> {
+    for (const auto& s : symbols) {
+      known.push_back(s.name);
+      if (s.name == name) return std::vector<expr::Expr>(flat.begin() + s.offset, flat.begin() + s.offset + s.size());
+    }
+    return std::nullopt;
+  };
+  if (auto e = find(problem.states, problem.x)) return *e;
+  if (auto e = find(problem.controls, problem.u)) return *e;
+  if (auto e = find(problem.parameters, problem.p)) return *e;
+  std::string hint = model::closest_name(name, known);
+  throw UsageError{fmt::format("--print: unknown name '{}'{}", name,
+                               hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint))};
+}
+
+// The point's values in the order of the inputs: states, controls (zero if not given), parameters.
+std::vector<double> point_values(const ocp::Problem& problem, const EvalOptions& options) {
+  std::vector<double> values = numbers(options.state, problem.x.size(), "--state");
+  std::vector<double> u = options.control.empty() ? std::vector<double>(problem.u.size(), 0.0)
+                                                  : numbers(options.control, problem.u.size(), "--control");
+  std::vector<double> p = parameter_values(problem, options.params);
+  values.insert(values.end(), u.begin(), u.end());
+  values.insert(values.end(), p.begin(), p.end());
+  return values;
+}
+
+// {"ode": {state: value}, "print": {name: value}} from the evaluated outputs (the ODE first).
+std::string eval_json(const ocp::Problem& problem, const std::vector<double>& result,
+                      const std::vector<std::pair<std::string, std::size_t>>& printed) {
+  std::string json = "{\n  \"ode\": {";
+  for (std::size_t i = 0; i < problem.states.size(); ++i) {
+    const ocp::Symbol& s = problem.states[i];
+    json += fmt::format("{}\n    \"{}\": {}", i ? "," : "", s.name,
+                        json_values(result, static_cast<std::size_t>(s.offset), static_cast<std::size_t>(s.size())));
+  }
+  json += "\n  },\n  \"print\": {";
+  std::size_t at = problem.ode.size();
+  for (std::size_t i = 0; i < printed.size(); ++i) {
+    json += fmt::format("{}\n    \"{}\": {}", i ? "," : "", printed[i].first, json_values(result, at, printed[i].second));
+    at += printed[i].second;
+  }
+  return json + (printed.empty() ? "}\n}\n" : "\n  }\n}\n");
+}
+
 }  // namespace
 
 int run_eval(const EvalOptions& options) {
@@ -101,62 +153,18 @@ int run_eval(const EvalOptions& options) {
   std::vector<expr::Expr> inputs = problem->x;
   inputs.insert(inputs.end(), problem->u.begin(), problem->u.end());
   inputs.insert(inputs.end(), problem->p.begin(), problem->p.end());
-
-  // Outputs: the ODE, then every printed name's entries.
   std::vector<expr::Expr> outputs = problem->ode;
   std::vector<std::pair<std::string, std::size_t>> printed;  // name, entry count
   try {
-    std::vector<double> values = numbers(options.state, problem->x.size(), "--state");
-    std::vector<double> u = options.control.empty() ? std::vector<double>(problem->u.size(), 0.0)
-                                                    : numbers(options.control, problem->u.size(), "--control");
-    std::vector<double> p = parameter_values(*problem, options.params);
-    values.insert(values.end(), u.begin(), u.end());
-    values.insert(values.end(), p.begin(), p.end());
+    std::vector<double> values = point_values(*problem, options);
     for (const std::string& arg : options.print) {
       for (const std::string& name : split(arg, ',')) {
-        const std::vector<expr::Expr>* entries = nullptr;
-        std::vector<expr::Expr> symbol_entries;
-        std::vector<std::string> known;
-        for (const auto& [let, e] : problem->named) {
-          known.push_back(let);
-          if (let == name) entries = &e;
-        }
-        auto look = [&](const auto& symbols, const std::vector<expr::Expr>& flat) {
-          for (const auto& s : symbols) {
-            known.push_back(s.name);
-            if (s.name == name && entries == nullptr) {
-              symbol_entries.assign(flat.begin() + s.offset, flat.begin() + s.offset + s.size());
-              entries = &symbol_entries;
-            }
-          }
-        };
-        look(problem->states, problem->x);
-        look(problem->controls, problem->u);
-        look(problem->parameters, problem->p);
-        if (entries == nullptr) {
-          std::string hint = model::closest_name(name, known);
-          throw UsageError{fmt::format("--print: unknown name '{}'{}", name,
-                                       hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint))};
-        }
-        printed.emplace_back(name, entries->size());
-        outputs.insert(outputs.end(), entries->begin(), entries->end());
+        std::vector<expr::Expr> entries = printed_entries(*problem, name);
+        printed.emplace_back(name, entries.size());
+        outputs.insert(outputs.end(), entries.begin(), entries.end());
       }
     }
-    std::vector<double> result = expr::Evaluator(outputs, inputs)(values);
-    std::string json = "{\n  \"ode\": {";
-    for (std::size_t i = 0; i < problem->states.size(); ++i) {
-      const ocp::Symbol& s = problem->states[i];
-      json += fmt::format("{}\n    \"{}\": {}", i ? "," : "", s.name,
-                          json_values(result, static_cast<std::size_t>(s.offset), static_cast<std::size_t>(s.size())));
-    }
-    json += "\n  },\n  \"print\": {";
-    std::size_t at = problem->ode.size();
-    for (std::size_t i = 0; i < printed.size(); ++i) {
-      json += fmt::format("{}\n    \"{}\": {}", i ? "," : "", printed[i].first, json_values(result, at, printed[i].second));
-      at += printed[i].second;
-    }
-    json += printed.empty() ? "}\n}\n" : "\n  }\n}\n";
-    fmt::print("{}", json);
+    fmt::print("{}", eval_json(*problem, expr::Evaluator(outputs, inputs)(values), printed));
   } catch (const UsageError& e) {
     fmt::print(stderr, "ocpgen eval: {}\n", e.message);
     return exit_usage;

@@ -73,18 +73,41 @@ std::string emit_sparsity(const std::string& name, const ad::Sparsity& pattern, 
                      join_ints(pattern.col_start), join_ints(pattern.row));
 }
 
+namespace {
+
+// Each input entry's spelling in the body (in[i]); every entry must be a variable of g.
+std::map<int, std::string> input_spellings(const CppFunction& f, const Graph* g) {
+  std::map<int, std::string> spelling;
+  if (!g) return spelling;
+  for (const CppInput& in : f.inputs)
+    for (std::size_t i = 0; i < in.symbols.size(); ++i) {
+      const Expr& v = in.symbols[i];
+      if (v.is_literal() || !v.is_variable() || v.graph() != g) throw std::invalid_argument(f.name + ": input " + in.name + " holds a non-variable");
+      spelling.try_emplace(v.id(), fmt::format("{}[{}]", in.name, i));
+    }
+  return spelling;
+}
+
+// The parameter list; with the inputs the body reads, the unread inputs and the empty outputs are
+// marked [[maybe_unused]] (a definition's), without them none is (a declaration's).
+std::string parameter_list(const CppFunction& f, const std::set<std::string>* used_inputs) {
+  const char* scalar = cpp_scalar(f.precision);
+  std::string params;
+  for (const CppInput& in : f.inputs)
+    params += fmt::format("{}{}const {}* {}", params.empty() ? "" : ", ",
+                          used_inputs && !used_inputs->count(in.name) ? "[[maybe_unused]] " : "", scalar, in.name);
+  for (const CppOutput& o : f.outputs)
+    params += fmt::format("{}{}{}* {}", params.empty() ? "" : ", ", used_inputs && o.entries.empty() ? "[[maybe_unused]] " : "",
+                          scalar, o.name);
+  return params;
+}
+
+}  // namespace
+
 std::string emit_function(const CppFunction& f) {
   const Graph* g = graph_of(f);
-  std::map<int, std::string> spelling;  // node id -> how the body refers to it
+  std::map<int, std::string> spelling = input_spellings(f, g);  // node id -> how the body refers to it
   std::set<std::string> used_inputs;
-  if (g) {
-    for (const CppInput& in : f.inputs)
-      for (std::size_t i = 0; i < in.symbols.size(); ++i) {
-        const Expr& v = in.symbols[i];
-        if (v.is_literal() || !v.is_variable() || v.graph() != g) throw std::invalid_argument(f.name + ": input " + in.name + " holds a non-variable");
-        spelling.try_emplace(v.id(), fmt::format("{}[{}]", in.name, i));
-      }
-  }
   std::vector<Expr> all;
   for (const CppOutput& o : f.outputs) all.insert(all.end(), o.entries.begin(), o.entries.end());
   std::string body;
@@ -125,25 +148,18 @@ std::string emit_function(const CppFunction& f) {
       body += fmt::format("{}  {}[{}] = {};\n", f.indent, o.name, k, e.is_literal() ? cpp_number(e.constant_value(), f.precision) : spelling.at(e.id()));
     }
   }
-  std::string params;
-  for (const CppInput& in : f.inputs)
-    params += fmt::format("{}{}const {}* {}", params.empty() ? "" : ", ", used_inputs.count(in.name) ? "" : "[[maybe_unused]] ", scalar, in.name);
-  for (const CppOutput& o : f.outputs)
-    params += fmt::format("{}{}{}* {}", params.empty() ? "" : ", ", o.entries.empty() ? "[[maybe_unused]] " : "", scalar, o.name);
   std::string text;
   if (!f.comment.empty()) text += fmt::format("{}// {}\n", f.indent, f.comment);
-  text += fmt::format("{0}{1}{2}void {3}({4}) noexcept {{\n{5}{0}}}\n", f.indent, f.qualifiers, f.qualifiers.empty() ? "" : " ", f.name, params, body);
+  text += fmt::format("{0}{1}{2}void {3}({4}) noexcept {{\n{5}{0}}}\n", f.indent, f.qualifiers, f.qualifiers.empty() ? "" : " ", f.name,
+                      parameter_list(f, &used_inputs), body);
   return text;
 }
 
 std::string emit_declaration(const CppFunction& f) {
-  std::string params;
-  const char* scalar = cpp_scalar(f.precision);
-  for (const CppInput& in : f.inputs) params += fmt::format("{}const {}* {}", params.empty() ? "" : ", ", scalar, in.name);
-  for (const CppOutput& o : f.outputs) params += fmt::format("{}{}* {}", params.empty() ? "" : ", ", scalar, o.name);
   std::string text;
   if (!f.comment.empty()) text += fmt::format("{}// {}\n", f.indent, f.comment);
-  text += fmt::format("{}{}{}void {}({}) noexcept;\n", f.indent, f.qualifiers, f.qualifiers.empty() ? "" : " ", f.name, params);
+  text += fmt::format("{}{}{}void {}({}) noexcept;\n", f.indent, f.qualifiers, f.qualifiers.empty() ? "" : " ", f.name,
+                      parameter_list(f, nullptr));
   return text;
 }
 

@@ -59,6 +59,27 @@ void add_general_rows(FullSpaceQp& f, int lower, int upper, int xcol, const C& C
     f.zu(sucol + j) = std::isfinite(ug(idxs(j))) ? ipopt_infinity : 0.0;
   }
 }
+
+// The bounds of a box on the variables from column `first` (idx: which of them), infinite where
+// absent.
+template <class Idx, class Lower, class Upper>
+void add_box(FullSpaceQp& f, int first, const Idx& idx, const Lower& lower, const Upper& upper) {
+  for (int i = 0; i < idx.size(); ++i) {
+    f.zl(first + idx(i)) = finite_or(lower(i), -ipopt_infinity);
+    f.zu(first + idx(i)) = finite_or(upper(i), ipopt_infinity);
+  }
+}
+
+// The soft rows' slack penalties: diagonal Hessian Z and gradient z on the columns of sl and su.
+template <class V>
+void add_slack_cost(FullSpaceQp& f, int sl, int su, const V& Zl, const V& Zu, const V& zl, const V& zu) {
+  for (int j = 0; j < Zl.size(); ++j) {
+    f.H(sl + j, sl + j) = Zl(j);
+    f.H(su + j, su + j) = Zu(j);
+    f.c(sl + j) = zl(j);
+    f.c(su + j) = zu(j);
+  }
+}
 }  // namespace detail
 
 template <Dims dm>
@@ -89,15 +110,9 @@ FullSpaceQp to_full_space(const OcpQp<dm>& qp) {
       f.H.block(x, u, dm.nx, dm.nu) = qp.S[k].transpose();
       f.c.segment(x, dm.nx) = qp.q[k];
       f.G.block(L::dyn(k), x, dm.nx, dm.nx) = -qp.A[k];
-      for (int i = 0; i < dm.nbx; ++i) {
-        f.zl(x + qp.idxbx[k](i)) = detail::finite_or(qp.lbx[k](i), -inf);
-        f.zu(x + qp.idxbx[k](i)) = detail::finite_or(qp.ubx[k](i), inf);
-      }
+      detail::add_box(f, x, qp.idxbx[k], qp.lbx[k], qp.ubx[k]);
     }
-    for (int i = 0; i < dm.nbu; ++i) {
-      f.zl(u + qp.idxbu[k](i)) = detail::finite_or(qp.lbu[k](i), -inf);
-      f.zu(u + qp.idxbu[k](i)) = detail::finite_or(qp.ubu[k](i), inf);
-    }
+    detail::add_box(f, u, qp.idxbu[k], qp.lbu[k], qp.ubu[k]);
     f.G.block(L::dyn(k), xn, dm.nx, dm.nx).setIdentity();
     f.G.block(L::dyn(k), u, dm.nx, dm.nu) = -qp.B[k];
     Eigen::VectorXd rhs = qp.b[k];
@@ -105,30 +120,17 @@ FullSpaceQp to_full_space(const OcpQp<dm>& qp) {
     f.gl.segment(L::dyn(k), dm.nx) = f.gu.segment(L::dyn(k), dm.nx) = rhs;
     detail::add_general_rows(f, L::lower_row(k), L::upper_row(k), k == 0 ? -1 : L::x(k), qp.C[k], u,
                              qp.D[k], offset, qp.lg[k], qp.ug[k], qp.idxs[k], L::sl(k), L::su(k));
-    for (int j = 0; j < dm.ns; ++j) {
-      f.H(L::sl(k) + j, L::sl(k) + j) = qp.Zl[k](j);
-      f.H(L::su(k) + j, L::su(k) + j) = qp.Zu[k](j);
-      f.c(L::sl(k) + j) = qp.zl[k](j);
-      f.c(L::su(k) + j) = qp.zu[k](j);
-    }
+    detail::add_slack_cost(f, L::sl(k), L::su(k), qp.Zl[k], qp.Zu[k], qp.zl[k], qp.zu[k]);
   }
   const int x = L::x(dm.N);
   f.H.block(x, x, dm.nx, dm.nx) = qp.Q[dm.N].full();
   f.c.segment(x, dm.nx) = qp.q[dm.N];
-  for (int i = 0; i < dm.nbx; ++i) {
-    f.zl(x + qp.idxbx[dm.N](i)) = detail::finite_or(qp.lbx[dm.N](i), -inf);
-    f.zu(x + qp.idxbx[dm.N](i)) = detail::finite_or(qp.ubx[dm.N](i), inf);
-  }
+  detail::add_box(f, x, qp.idxbx[dm.N], qp.lbx[dm.N], qp.ubx[dm.N]);
   const Eigen::MatrixXd no_u = Eigen::MatrixXd::Zero(dm.ngN, 0);
   detail::add_general_rows(f, L::lower_row(dm.N), L::upper_row(dm.N), x, qp.CN, -1, no_u,
                            Eigen::VectorXd::Zero(dm.ngN), qp.lgN, qp.ugN, qp.idxsN, L::sl(dm.N),
                            L::su(dm.N));
-  for (int j = 0; j < dm.nsN; ++j) {
-    f.H(L::sl(dm.N) + j, L::sl(dm.N) + j) = qp.ZlN(j);
-    f.H(L::su(dm.N) + j, L::su(dm.N) + j) = qp.ZuN(j);
-    f.c(L::sl(dm.N) + j) = qp.zlN(j);
-    f.c(L::su(dm.N) + j) = qp.zuN(j);
-  }
+  detail::add_slack_cost(f, L::sl(dm.N), L::su(dm.N), qp.ZlN, qp.ZuN, qp.zlN, qp.zuN);
   return f;
 }
 
