@@ -20,6 +20,7 @@ packages=(
   gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib libnewlib-arm-none-eabi   # the Cortex-M7 image
   qemu-system-arm                    # runs that image on the mps2-an500 board in the tests
   clang libclang-rt-14-dev           # libFuzzer and the sanitizers' runtimes (scripts/fuzz.sh)
+  universal-ctags                    # function lengths for the layout test (tests/layout)
 )
 
 missing=()

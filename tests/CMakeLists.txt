@@ -30,7 +30,7 @@ if(TARGET ocpgen)
                     OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/cartpole)
 endif()
 
-foreach(unit expr ad emit qp model cli integrators rti generated ipopt ipopt_aircraft sim firmware docs)
+foreach(unit expr ad emit qp model cli integrators rti generated ipopt ipopt_aircraft sim firmware docs layout)
   add_subdirectory(${unit})
 endforeach()
 
