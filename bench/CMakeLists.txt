@@ -3,6 +3,6 @@
 ocpgen_find_benchmark()
 ocpgen_find_boost()  # bench/integrators: the adaptive reference flow
 ocpgen_find_fmt()
-foreach(part symbolic qp rti integrators ocpgen_bench)
+foreach(part symbolic qp rti integrators ocpgen_bench hpipm)
   add_subdirectory(${part})
 endforeach()
