@@ -47,6 +47,13 @@ class FloatAircraftSolver {
   FloatAircraftSolver() : solver_(std::make_unique<Solver>()) {
     for (auto& p : parameters_) std::copy(::aircraft::Model::default_parameters.begin(),
                                           ::aircraft::Model::default_parameters.end(), p.begin());
+    // for measurements (docs/precision.md): OCPGEN_FLOAT_QP="<refinement_steps>,<wide 0|1>,<centring_floor>"
+    if (const char* q = std::getenv("OCPGEN_FLOAT_QP")) {
+      auto& o = solver_->qp_options();
+      int wide = 1;
+      std::sscanf(q, "%d,%d,%lf", &o.refinement_steps, &wide, &o.centring_floor);
+      o.refinement_wide = wide != 0;
+    }
   }
 
   Parameters& parameters(int k) { return parameters_[k]; }
@@ -128,8 +135,6 @@ Flight fly(const Scenario& scenario, Solver& solver, const std::string& name) {
   return f;
 }
 
-// Measured 2 (steps 0 and 2, both restarted by the controller): a bound, not a target.
-constexpr int kMaxNonzeroStatuses = 3;
 // The controls' units are those of models/aircraft.ocp (surface rate commands of +-10, thrust
 // command 0..1); measured on the final straight at most 1.2e-2 (docs/precision.md): 4x that.
 constexpr double kFinalStraightBound = 0.05;
@@ -158,13 +163,13 @@ void print_trace(const Flight& f, const Flight& d) {
   }
 }
 
-// Both flights in one test. What float holds on this flight (measured, docs/precision.md): it
-// completes the U-turn within every geometric and envelope check of the scenario file, but a few
-// of its real-time iterations end with a non-zero status (a float QP that fails near its solution,
-// docs/qp.md, "Precision"), which the scenario's solver-success check counts; after each the
-// controller restarts and the flights part, so the largest control difference over the whole
-// flight is of the controls' own size. On the final straight (the last 10 steps) they agree again.
-TEST(FloatUturn, FloatSolverCompletesTheUturnWithinItsGeometricAndEnvelopeChecks) {
+// Both flights in one test. With the float QP defaults (one refinement pass per Newton step, the
+// centring floor at 1e-2 tol_comp: qp::IpmOptions::defaults<float>) the float flight passes every
+// check of the scenario file, the solver-success check included: no real-time iteration ends with a
+// non-zero status. Its controls follow the double flight's to the QP's float resolution (measured
+// at worst 0.40 of a surface rate command over the turn; docs/precision.md) and agree again on the
+// final straight (the last 10 steps).
+TEST(FloatUturn, FloatSolverPassesEveryCheckOfTheUturnWithoutASolverFailure) {
   const Scenario scenario = uturn();
   auto double_solver = std::make_unique<::aircraft::Solver>();
   const Flight d = fly(scenario, *double_solver, "nmpc-double");
@@ -174,11 +179,8 @@ TEST(FloatUturn, FloatSolverCompletesTheUturnWithinItsGeometricAndEnvelopeChecks
 
   ASSERT_EQ(f.run.steps.size(), d.run.steps.size());
   EXPECT_FALSE(f.summary.diverged);
-  for (const auto& c : f.summary.checks) {
-    if (c.check.rfind("solver-success", 0) == 0) continue;
-    EXPECT_TRUE(c.passed) << c.check << ": " << c.value;
-  }
-  EXPECT_LE(f.summary.nonzero_status, kMaxNonzeroStatuses);
+  for (const auto& c : f.summary.checks) EXPECT_TRUE(c.passed) << c.check << ": " << c.value;
+  EXPECT_EQ(f.summary.nonzero_status, 0);
 
   const std::size_t steps = f.run.steps.size(), straight = steps - 10;
   const auto whole = largest_control_difference(f.run, d.run);

@@ -15,3 +15,6 @@ ocpgen_add_test(qp_float_precision_test SOURCES float_precision_test.cpp LIBS oc
 target_compile_options(qp_float_precision_test PRIVATE -Wdouble-promotion)
 ocpgen_add_test(qp_partial_condensing_test SOURCES partial_condensing_test.cpp
                 LIBS ocpgen::runtime ocpgen_allocation_counter)
+# Iterative refinement of the float solver's Newton step: a stalled float QP converges with it.
+ocpgen_add_test(qp_float_refinement_test SOURCES float_refinement_test.cpp LIBS ocpgen::runtime)
+target_compile_options(qp_float_refinement_test PRIVATE -Wdouble-promotion)

@@ -49,6 +49,15 @@ struct IpmOptions {
   // the multipliers prove that no feasible point lies within this many times the size of the
   // problem (largest |x0|, |b|, finite bound, iterate entry; at least 1). 0 disables the test.
   double infeasibility_radius = 1e6;
+  // Iterative refinement of every Newton step through its factorisation (qp/detail/
+  // ipm_refinement.hpp): passes per step (0: none), and whether a float solver forms the
+  // residual in double. The centring target sigma mu is never below centring_floor tol_comp.
+  // Float (defaults<float>): one pass, wide, and a floor of 1e-2: below mu = 1e-4 a float slack of
+  // an active row is beneath the rounding of its row value, the steps of lam lose their digits and
+  // the Riccati factorisation breaks down (docs/precision.md has the measurements).
+  int refinement_steps = 0;
+  bool refinement_wide = true;
+  double centring_floor = 1e-3;
 
   // The defaults of a solver in Scalar. In float the dynamics and inequality residuals reach 1e-5
   // (their tolerances are 1e-4), but the stationarity residual grows again once the barrier
@@ -61,6 +70,8 @@ struct IpmOptions {
     if constexpr (std::is_same_v<Scalar, float>) {
       o.tol_eq = o.tol_ineq = 1e-4;
       o.tol_stat = o.tol_comp = 1e-2;
+      o.refinement_steps = 1;
+      o.centring_floor = 1e-2;
     }
     return o;
   }
@@ -161,6 +172,17 @@ class RiccatiIpm {
   bool converged() const noexcept;
   bool predictor_corrector(const OcpQp<dm>& qp) noexcept;
   void export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexcept;
+  // iterative refinement of the Newton step (qp/detail/ipm_refinement.hpp)
+  void refine_newton(const OcpQp<dm>& qp) noexcept;
+  template <class T>
+  void refinement_backward(const OcpQp<dm>& qp) noexcept;
+  void refinement_forward(const OcpQp<dm>& qp) noexcept;
+  template <class T>
+  qp::Vec<nz, T> newton_residual(const OcpQp<dm>& qp, int k) const noexcept;
+  template <class T>
+  qp::Vec<nx, T> terminal_newton_residual(const OcpQp<dm>& qp) const noexcept;
+  template <class T>
+  qp::Vec<nx, T> dynamics_newton_residual(const OcpQp<dm>& qp, int k) const noexcept;
 
   IpmOptions options_ = IpmOptions::defaults<Scalar>();
   IpmStats stats_;

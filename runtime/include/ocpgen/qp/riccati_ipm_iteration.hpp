@@ -5,5 +5,6 @@
 // instantiation of what it defines: the generated <name>_solver_qp*.cpp, each of which would
 // otherwise take the compiler over 0.6 GB with everything inlined into solve).
 #include "ocpgen/qp/detail/ipm_products.hpp"
+#include "ocpgen/qp/detail/ipm_refinement.hpp"
 #include "ocpgen/qp/detail/ipm_solve.hpp"
 #include "ocpgen/qp/detail/ipm_step.hpp"

@@ -23,24 +23,27 @@ void RiccatiIpm<dm>::linearise(const OcpQp<dm>& qp, Scalar sigma_mu, bool correc
 }
 
 // One iteration from the linearisation point of evaluate_residuals: the affine-scaling predictor,
-// Mehrotra's centring-corrector through the same factorisation, the step. False on a numerical
-// failure (no step taken).
+// Mehrotra's centring-corrector through the same factorisation (each refined through it,
+// ipm_refinement.hpp), the step. False on a numerical failure (no step taken).
 template <Dims dm>
 bool RiccatiIpm<dm>::predictor_corrector(const OcpQp<dm>& qp) noexcept {
   linearise(qp, 0.0, false);
   if (!factorise(qp)) return false;
   solve_newton(qp);
+  refine_newton(qp);
   if (!step_finite()) return false;
   const Scalar mu = stats_.mu;
   const Scalar alpha_aff = std::min(Scalar(1), max_step());
   const Scalar mu_aff = n_ineq_ > 0 ? complementarity_after(alpha_aff) / n_ineq_ : Scalar(0);
   const Scalar ratio = mu > 0 ? mu_aff / mu : Scalar(0);
-  // Mehrotra's centring, with a floor: driving mu far below tol_comp only makes lam / t explode
-  // (ill-conditioned Riccati factors) while the stationarity residual has nothing left to gain.
-  const Scalar sigma_mu =
-      std::max(std::clamp(ratio * ratio * ratio, Scalar(0), Scalar(1)) * mu, Scalar(1e-3) * Scalar(options_.tol_comp));
+  // Mehrotra's centring, with a floor (centring_floor tol_comp): driving mu far below tol_comp only
+  // makes lam / t explode (ill-conditioned Riccati factors) while the stationarity residual has
+  // nothing left to gain.
+  const Scalar floor = Scalar(options_.centring_floor) * Scalar(options_.tol_comp);
+  const Scalar sigma_mu = std::max(std::clamp(ratio * ratio * ratio, Scalar(0), Scalar(1)) * mu, floor);
   linearise(qp, sigma_mu, true);
   solve_newton(qp);
+  refine_newton(qp);
   if (!step_finite()) return false;
   const Scalar tau = options_.fraction_to_boundary;
   take_step(std::min(Scalar(1), std::max(tau, 1 - mu) * max_step()));
