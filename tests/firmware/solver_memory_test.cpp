@@ -5,6 +5,7 @@
 
 #include <aircraft_solver.hpp>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 
 namespace {
@@ -76,27 +77,44 @@ TEST(SolverMemory, QpDataHoldsTheSymmetricCostBlocksOnce) {
   EXPECT_LT(sizeof(Solver::Qp), 220'000u);
 }
 
-// The QP solver's own state, today about 181 KB (generic build): the Riccati cost matrices as
+// The QP solver's own state, today about 162 KB (generic build): the Riccati cost matrices as
 // packed triangles (a full padded P per stage would add about 33 KB), the inequality state
 // without the terms that are formed again where read (they were 67 KB: the soft rows' lam / t,
-// the complementarity residuals and the reciprocals), no per-stage gradient.
+// the complementarity residuals and the reciprocals; then 19 KB: the bounds, the masks as
+// Scalars and the soft rows' stationarity residuals), no per-stage gradient.
 TEST(SolverMemory, QpSolverKeepsOnlyWhatCrossesItsSweeps) {
-  EXPECT_LT(sizeof(Ipm), 190'000u);
+  EXPECT_LT(sizeof(Ipm), 165'000u);
 }
 
-// One stage's inequality state holds its data (bounds and masks: 4 stacked-row vectors, 2 soft-row
-// vectors and the soft rows' indices), the iterate (4 + 4), its residuals (2 + 2), w and gamma
-// (2) and the step (4 + 4). The complementarity residuals and reciprocals that linearise forms are
-// formed again by recover (4 more stacked-row and 6 more soft-row vectors if they were stored).
+// One stage's inequality state holds the masks (one bit a row and side) and the soft rows'
+// indices, the iterate (4 stacked-row and 4 soft-row vectors), its primal residuals (2), w and
+// gamma (2) and the step (4 + 4). Formed again where read (stage_inequalities.hpp): the bounds
+// (read in the QP), the masks' 0 / 1 factors, the soft rows' stationarity residuals, the
+// complementarity residuals and reciprocals; each stored would add at least one soft-row vector.
 TEST(SolverMemory, InequalityStateHoldsNoTermFormedAgain) {
   using Ineq = ocpgen::qp::StageInequalities<Ipm::nc, Solver::dims.ns>;
   constexpr std::size_t row = sizeof(double) * Ipm::nc, soft = sizeof(double) * Solver::dims.ns;
   constexpr std::size_t indices = sizeof(int) * Solver::dims.ns;
-  EXPECT_LE(sizeof(Ineq), 16 * row + 12 * soft + indices + 16);
+  constexpr std::size_t masks = 2 * sizeof(std::uint32_t) * ((Ipm::nc + 31) / 32);
+  EXPECT_LE(sizeof(Ineq), 12 * row + 8 * soft + indices + masks + 16);
+  EXPECT_LT(sizeof(Ineq), 12 * row + 9 * soft);
 }
 
-// A bound on the whole object: today's figure (530,288 B, generic build) with little room, so
+// The masks are bits and reproduce the factors they replace: 1 where the side is present.
+TEST(SolverMemory, RowMaskFactorsAreTheBits) {
+  ocpgen::qp::RowMask<37> mask;
+  for (int i = 0; i < 37; ++i) mask.set(i, i % 3 == 0 || i == 36);
+  mask.set(3, false);
+  const Eigen::Matrix<double, 37, 1> f = mask.factors<double>();
+  for (int i = 0; i < 37; ++i) {
+    const bool on = (i % 3 == 0 && i != 3) || i == 36;
+    EXPECT_EQ(mask(i), on) << i;
+    EXPECT_EQ(f(i), on ? 1.0 : 0.0) << i;
+  }
+}
+
+// A bound on the whole object: today's figure (511,584 B, generic build) with little room, so
 // that growth is a decision. (What a 400 KB solver still needs: docs/firmware.md.)
-TEST(SolverMemory, SolverStaysWithinItsBudget) { EXPECT_LE(sizeof(Solver), 536'000u); }
+TEST(SolverMemory, SolverStaysWithinItsBudget) { EXPECT_LE(sizeof(Solver), 516'000u); }
 
 }  // namespace

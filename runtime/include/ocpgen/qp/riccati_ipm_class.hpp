@@ -125,6 +125,14 @@ class RiccatiIpm {
   static SlackWeights<dm.nsN, Scalar> terminal_slack_weights(const OcpQp<dm>& qp) noexcept {
     return {qp.ZlN, qp.ZuN, qp.zlN, qp.zuN};
   }
+  // the stacked rows' bounds, read in place: [lbx; lbu; lg] of stage k, [lbx; lgN] of stage N
+  static StackedBounds<dm.nbx, dm.nbu, dm.ng, Scalar> stage_bounds(const OcpQp<dm>& qp, int k) noexcept {
+    return {{qp.lbx[k].data(), qp.lbu[k].data(), qp.lg[k].data()},
+            {qp.ubx[k].data(), qp.ubu[k].data(), qp.ug[k].data()}};
+  }
+  static StackedBounds<dm.nbx, dm.ngN, 0, Scalar> terminal_bounds(const OcpQp<dm>& qp) noexcept {
+    return {{qp.lbx[N].data(), qp.lgN.data(), nullptr}, {qp.ubx[N].data(), qp.ugN.data(), nullptr}};
+  }
   void linearise(const OcpQp<dm>& qp, Scalar sigma_mu, bool corrector) noexcept;
   static bool data_finite(const OcpQp<dm>& qp) noexcept;
   static void make_safe(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol) noexcept;

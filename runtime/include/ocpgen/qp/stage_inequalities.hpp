@@ -17,6 +17,8 @@
 #include <initializer_list>
 #include <limits>
 
+#include "ocpgen/qp/stacked_rows.hpp"
+
 namespace ocpgen::qp {
 
 // The soft-row weights of one stage (the QP's Zl, Zu, zl, zu), read in place.
@@ -29,56 +31,62 @@ struct SlackWeights {
   const VecS& zu;
 };
 
-// Only what one phase of an iteration hands to the next is kept: the iterate, its residuals,
-// what the backward sweep needs (w, gamma) and the step. The complementarity residuals and the
-// reciprocals that linearise forms (CentringTerms) are formed again by recover, by the same
-// operations on the same values, so they are the same numbers without being stored (1,088 B per
-// aircraft stage; recover pays a few divisions). Without FMA every result is that of keeping
-// them; with FMA the compiler may fuse a product it no longer stores, a rounding-level difference.
+// Only what one phase of an iteration hands to the next is kept: the iterate, its primal
+// residuals, what the backward sweep needs (w, gamma) and the step. The rest is formed where read,
+// by the same operations on the same values, so it is the same numbers without being stored: the
+// bounds are read in the QP (StackedBounds), the masks are one bit a row (the 0 / 1 factors of
+// every masked sum are formed from them; the soft rows' are their rows'), the soft slacks'
+// stationarity residuals come from the iterate and the weights, and the complementarity residuals
+// and reciprocals that linearise forms (CentringTerms) are formed again by recover. Without FMA
+// every result is that of keeping them; with FMA the compiler may fuse a product it no longer
+// stores, a rounding-level difference.
 template <int nc, int ns, class Scalar = double>
 struct StageInequalities {
   using VecC = Eigen::Matrix<Scalar, nc, 1>;
   using VecS = Eigen::Matrix<Scalar, ns, 1>;
   using Weights = SlackWeights<ns, Scalar>;
 
-  // data: finite stand-ins for the bounds (0 where absent), masks (1 = side present)
-  VecC lb, ub, ml, mu;
-  Eigen::Matrix<int, ns, 1> row;  // stacked row of soft slack j
-  VecS msl, msu;
+  // data: which sides are present (1 = finite bound on a present row), the stacked row of soft
+  // slack j
+  RowMask<nc> has_l, has_u;
+  Eigen::Matrix<int, ns, 1> row;
   // iterate
   VecC tl, tu, laml, lamu;
   VecS sl, su, lamsl, lamsu;
   // linearisation at the iterate
   VecC rgl, rgu;  // primal residuals g(z) - t
-  VecS rsl, rsu;  // stationarity of the soft slacks
   VecC w, gamma;
   // step; its products dt .* dlam are Mehrotra's second-order term of the corrector's linearise
   VecC dtl, dtu, dlaml, dlamu;
   VecS dsl, dsu, dlamsl, dlamsu;
 
-  // Sets bounds and masks; `present` masks whole rows (stage 0's x-boxes). Returns false if a hard
-  // row has lb > ub.
-  template <class Lb, class Ub, class Present, class Idx>
-  bool load(const Lb& lower, const Ub& upper, const Present& present, int soft_offset,
-            const Idx& idxs) noexcept {
-    bool consistent = true;
+  // The masks as factors: 1 where the side is present, 0 where it is absent.
+  VecC ml() const noexcept { return has_l.template factors<Scalar>(); }
+  VecC mu() const noexcept { return has_u.template factors<Scalar>(); }
+  VecS msl() const noexcept { return soft_rows(ml()); }
+  VecS msu() const noexcept { return soft_rows(mu()); }
+  // Finite stand-ins for the bounds (a StackedBounds of nc rows): the QP's bound where the side is
+  // present, 0 where absent.
+  template <class Bounds>
+  VecC lb(const Bounds& b) const noexcept { return present(has_l, b.stacked(b.lower)); }
+  template <class Bounds>
+  VecC ub(const Bounds& b) const noexcept { return present(has_u, b.stacked(b.upper)); }
+
+  // Sets the masks: the first `absent_rows` rows are absent (stage 0's x-boxes), and so is every
+  // infinite bound. Returns false if a hard row has lb > ub.
+  template <class Bounds, class Idx>
+  bool load(const Bounds& b, int absent_rows, int soft_offset, const Idx& idxs) noexcept {
+    const VecC lower = b.stacked(b.lower), upper = b.stacked(b.upper);
     for (int i = 0; i < nc; ++i) {
-      const bool has_l = present(i) != 0 && std::isfinite(lower(i));
-      const bool has_u = present(i) != 0 && std::isfinite(upper(i));
-      ml(i) = has_l ? Scalar(1) : Scalar(0);
-      mu(i) = has_u ? Scalar(1) : Scalar(0);
-      lb(i) = has_l ? lower(i) : Scalar(0);
-      ub(i) = has_u ? upper(i) : Scalar(0);
+      has_l.set(i, i >= absent_rows && std::isfinite(lower(i)));
+      has_u.set(i, i >= absent_rows && std::isfinite(upper(i)));
     }
-    for (int j = 0; j < ns; ++j) {
-      row(j) = soft_offset + idxs(j);
-      msl(j) = ml(row(j));
-      msu(j) = mu(row(j));
-    }
+    for (int j = 0; j < ns; ++j) row(j) = soft_offset + idxs(j);
+    bool consistent = true;
     for (int i = 0; i < nc; ++i) {
       bool soft = false;
       for (int j = 0; j < ns; ++j) soft = soft || row(j) == i;
-      if (!soft && ml(i) * mu(i) != 0 && lb(i) > ub(i)) consistent = false;
+      if (!soft && has_l(i) && has_u(i) && lower(i) > upper(i)) consistent = false;
     }
     return consistent;
   }
@@ -88,93 +96,120 @@ struct StageInequalities {
   void clear_workspace() noexcept {
     for (VecC* v : {&tl, &tu, &laml, &lamu, &rgl, &rgu, &w, &gamma, &dtl, &dtu, &dlaml, &dlamu})
       v->setZero();
-    for (VecS* v : {&sl, &su, &lamsl, &lamsu, &rsl, &rsu, &dsl, &dsu, &dlamsl, &dlamsu}) v->setZero();
+    for (VecS* v : {&sl, &su, &lamsl, &lamsu, &dsl, &dsu, &dlamsl, &dlamsu}) v->setZero();
   }
 
-  Scalar count() const noexcept { return ml.sum() + mu.sum() + msl.sum() + msu.sum(); }
+  Scalar count() const noexcept { return ml().sum() + mu().sum() + msl().sum() + msu().sum(); }
 
   // Cold start: slacks t at least 1 (or the current distance to the bound), lam = mu0 / t.
-  void cold_start(const VecC& c, Scalar mu0) noexcept {
+  template <class Bounds>
+  void cold_start(const VecC& c, const Bounds& b, Scalar mu0) noexcept {
     sl = VecS::Ones();
     su = VecS::Ones();
     lamsl = mu0 * VecS::Ones();
     lamsu = lamsl;
-    VecC sls = scatter(msl.cwiseProduct(sl)), sus = scatter(msu.cwiseProduct(su));
+    const VecC ml_ = ml(), mu_ = mu(), lb_ = lb(b), ub_ = ub(b);
+    VecC sls = scatter(msl().cwiseProduct(sl)), sus = scatter(msu().cwiseProduct(su));
     for (int i = 0; i < nc; ++i) {
-      tl(i) = std::max(c(i) - lb(i) + sls(i), Scalar(1));
-      tu(i) = std::max(ub(i) - c(i) + sus(i), Scalar(1));
-      laml(i) = ml(i) * mu0 / tl(i);
-      lamu(i) = mu(i) * mu0 / tu(i);
+      tl(i) = std::max(c(i) - lb_(i) + sls(i), Scalar(1));
+      tu(i) = std::max(ub_(i) - c(i) + sus(i), Scalar(1));
+      laml(i) = ml_(i) * mu0 / tl(i);
+      lamu(i) = mu_(i) * mu0 / tu(i);
     }
   }
 
   // Warm start from a previous solution: every positive quantity floored at `floor`.
-  template <class L, class U, class SL, class SU, class LSL, class LSU>
-  void warm_start(const VecC& c, const L& lam_l, const U& lam_u, const SL& sl_, const SU& su_,
-                  const LSL& lam_sl, const LSU& lam_su, Scalar floor) noexcept {
+  template <class Bounds, class L, class U, class SL, class SU, class LSL, class LSU>
+  void warm_start(const VecC& c, const Bounds& b, const L& lam_l, const U& lam_u, const SL& sl_,
+                  const SU& su_, const LSL& lam_sl, const LSU& lam_su, Scalar floor) noexcept {
     for (int j = 0; j < ns; ++j) {
       sl(j) = std::max(sl_(j), floor);
       su(j) = std::max(su_(j), floor);
       lamsl(j) = std::max(lam_sl(j), floor);
       lamsu(j) = std::max(lam_su(j), floor);
     }
-    VecC sls = scatter(msl.cwiseProduct(sl)), sus = scatter(msu.cwiseProduct(su));
+    const VecC ml_ = ml(), mu_ = mu(), lb_ = lb(b), ub_ = ub(b);
+    VecC sls = scatter(msl().cwiseProduct(sl)), sus = scatter(msu().cwiseProduct(su));
     for (int i = 0; i < nc; ++i) {
-      tl(i) = std::max(c(i) - lb(i) + sls(i), floor);
-      tu(i) = std::max(ub(i) - c(i) + sus(i), floor);
-      laml(i) = ml(i) * std::max(lam_l(i), floor);
-      lamu(i) = mu(i) * std::max(lam_u(i), floor);
+      tl(i) = std::max(c(i) - lb_(i) + sls(i), floor);
+      tu(i) = std::max(ub_(i) - c(i) + sus(i), floor);
+      laml(i) = ml_(i) * std::max(lam_l(i), floor);
+      lamu(i) = mu_(i) * std::max(lam_u(i), floor);
     }
   }
 
-  // Residuals at the iterate given c = J z. Returns nothing; read rgl, rgu, rsl, rsu.
-  void residuals(const VecC& c, const Weights& wt) noexcept {
-    const VecC sls = scatter(msl.cwiseProduct(sl)), sus = scatter(msu.cwiseProduct(su));
-    rgl = ml.cwiseProduct(c - lb + sls - tl);
-    rgu = mu.cwiseProduct(ub - c + sus - tu);
+  // Primal residuals at the iterate given c = J z: rgl, rgu.
+  template <class Bounds>
+  void residuals(const VecC& c, const Bounds& b) noexcept {
+    const VecC ml_ = ml(), mu_ = mu();
+    const VecC sls = scatter(soft_rows(ml_).cwiseProduct(sl)), sus = scatter(soft_rows(mu_).cwiseProduct(su));
+    rgl = ml_.cwiseProduct(c - lb(b) + sls - tl);
+    rgu = mu_.cwiseProduct(ub(b) - c + sus - tu);
+  }
+
+  // Stationarity of the soft slacks at the iterate: Zl sl + zl - lam_l[row] - lam_sl, and the
+  // same for su.
+  struct SlackResiduals {
+    VecS rsl, rsu;
+  };
+  SlackResiduals slack_residuals(const Weights& wt) const noexcept {
+    return slack_residuals(wt, msl(), msu());
+  }
+  SlackResiduals slack_residuals(const Weights& wt, const VecS& msl_, const VecS& msu_) const noexcept {
+    SlackResiduals r;
     for (int j = 0; j < ns; ++j) {
-      rsl(j) = msl(j) * (wt.Zl(j) * sl(j) + wt.zl(j) - laml(row(j)) - lamsl(j));
-      rsu(j) = msu(j) * (wt.Zu(j) * su(j) + wt.zu(j) - lamu(row(j)) - lamsu(j));
+      r.rsl(j) = msl_(j) * (wt.Zl(j) * sl(j) + wt.zl(j) - laml(row(j)) - lamsl(j));
+      r.rsu(j) = msu_(j) * (wt.Zu(j) * su(j) + wt.zu(j) - lamu(row(j)) - lamsu(j));
     }
+    return r;
   }
 
   Scalar complementarity_sum() const noexcept {
-    return ml.dot(laml.cwiseProduct(tl)) + mu.dot(lamu.cwiseProduct(tu)) +
-           msl.dot(lamsl.cwiseProduct(sl)) + msu.dot(lamsu.cwiseProduct(su));
+    const VecC ml_ = ml(), mu_ = mu();
+    return ml_.dot(laml.cwiseProduct(tl)) + mu_.dot(lamu.cwiseProduct(tu)) +
+           soft_rows(ml_).dot(lamsl.cwiseProduct(sl)) + soft_rows(mu_).dot(lamsu.cwiseProduct(su));
   }
   Scalar complementarity_max() const noexcept {
-    return std::max(max_abs(ml.cwiseProduct(laml).cwiseProduct(tl)) ,
-                    std::max(max_abs(mu.cwiseProduct(lamu).cwiseProduct(tu)),
-                             std::max(max_abs(msl.cwiseProduct(lamsl).cwiseProduct(sl)),
-                                      max_abs(msu.cwiseProduct(lamsu).cwiseProduct(su)))));
+    const VecC ml_ = ml(), mu_ = mu();
+    return std::max(max_abs(ml_.cwiseProduct(laml).cwiseProduct(tl)),
+                    std::max(max_abs(mu_.cwiseProduct(lamu).cwiseProduct(tu)),
+                             std::max(max_abs(soft_rows(ml_).cwiseProduct(lamsl).cwiseProduct(sl)),
+                                      max_abs(soft_rows(mu_).cwiseProduct(lamsu).cwiseProduct(su)))));
   }
   Scalar primal_residual_max() const noexcept { return std::max(max_abs(rgl), max_abs(rgu)); }
-  Scalar slack_stationarity_max() const noexcept { return std::max(max_abs(rsl), max_abs(rsu)); }
+  Scalar slack_stationarity_max(const Weights& wt) const noexcept {
+    const SlackResiduals r = slack_residuals(wt);
+    return std::max(max_abs(r.rsl), max_abs(r.rsu));
+  }
   Scalar dual_max() const noexcept {
     return std::max(std::max(max_abs(laml), max_abs(lamu)),
                     std::max(max_abs(lamsl), max_abs(lamsu)));
   }
 
   Scalar dual_sum() const noexcept {
-    return ml.dot(laml) + mu.dot(lamu) + msl.dot(lamsl) + msu.dot(lamsu);
+    const VecC ml_ = ml(), mu_ = mu();
+    return ml_.dot(laml) + mu_.dot(lamu) + soft_rows(ml_).dot(lamsl) + soft_rows(mu_).dot(lamsu);
   }
 
   // Terms of the primal infeasibility certificate (see RiccatiIpm::infeasibility_certified) for
   // the multipliers as they stand: lam_l' lb - lam_u' ub, the constant part of the Lagrangian ...
-  Scalar ray_value() const noexcept {
-    return ml.dot(laml.cwiseProduct(lb)) - mu.dot(lamu.cwiseProduct(ub));
+  template <class Bounds>
+  Scalar ray_value(const Bounds& b) const noexcept {
+    return ml().dot(laml.cwiseProduct(lb(b))) - mu().dot(lamu.cwiseProduct(ub(b)));
   }
   // ... and the l1 norm of its gradient in the soft slacks: -(lam_l[row] + lam_sl) for sl (and the
   // same for su). Both multipliers are >= 0, so soft rows can only spoil a certificate, never make
   // one: a softened row is always satisfiable.
   Scalar slack_ray_residual() const noexcept {
     Scalar r = 0.0;
+    const VecS msl_ = msl(), msu_ = msu();
     for (int j = 0; j < ns; ++j)
-      r += msl(j) * std::abs(laml(row(j)) + lamsl(j)) + msu(j) * std::abs(lamu(row(j)) + lamsu(j));
+      r += msl_(j) * std::abs(laml(row(j)) + lamsl(j)) + msu_(j) * std::abs(lamu(row(j)) + lamsu(j));
     return r;
   }
-  Scalar bound_max() const noexcept {
-    return std::max(max_abs(ml.cwiseProduct(lb)), max_abs(mu.cwiseProduct(ub)));
+  template <class Bounds>
+  Scalar bound_max(const Bounds& b) const noexcept {
+    return std::max(max_abs(ml().cwiseProduct(lb(b))), max_abs(mu().cwiseProduct(ub(b))));
   }
   Scalar slack_max() const noexcept {
     return std::max(max_abs(reported_sl()), max_abs(reported_su()));
@@ -184,37 +219,41 @@ struct StageInequalities {
   // the complementarity residuals lam .* t - sigma mu (with `corrector`, plus Mehrotra's
   // second-order term dt .* dlam of the predictor's step, still held: Mehrotra 1992; Nocedal &
   // Wright eq. 14.35; the predictor never reads it, as 0 * a stale inf would be NaN), the
-  // reciprocals of the slacks (recover multiplies instead of dividing) and of the soft-slack pivots.
+  // reciprocals of the slacks (recover multiplies instead of dividing) and of the soft-slack
+  // pivots, the soft slacks' stationarity residuals, and the masks' factors.
   struct CentringTerms {
-    VecC rcl, rcu, itl, itu;
-    VecS rcsl, rcsu, isl, isu, idl, idu;
+    VecC ml, mu, rcl, rcu, itl, itu;
+    VecS msl, msu, rcsl, rcsu, isl, isu, idl, idu, rsl, rsu;
   };
   CentringTerms centring_terms(Scalar sigma_mu, bool corrector, const Weights& wt) const noexcept {
     CentringTerms c;
-    c.rcl = ml.cwiseProduct(laml.cwiseProduct(tl) - VecC::Constant(sigma_mu));
-    c.rcu = mu.cwiseProduct(lamu.cwiseProduct(tu) - VecC::Constant(sigma_mu));
-    c.rcsl = msl.cwiseProduct(lamsl.cwiseProduct(sl) - VecS::Constant(sigma_mu));
-    c.rcsu = msu.cwiseProduct(lamsu.cwiseProduct(su) - VecS::Constant(sigma_mu));
+    c.ml = ml(), c.mu = mu(), c.msl = soft_rows(c.ml), c.msu = soft_rows(c.mu);
+    c.rcl = c.ml.cwiseProduct(laml.cwiseProduct(tl) - VecC::Constant(sigma_mu));
+    c.rcu = c.mu.cwiseProduct(lamu.cwiseProduct(tu) - VecC::Constant(sigma_mu));
+    c.rcsl = c.msl.cwiseProduct(lamsl.cwiseProduct(sl) - VecS::Constant(sigma_mu));
+    c.rcsu = c.msu.cwiseProduct(lamsu.cwiseProduct(su) - VecS::Constant(sigma_mu));
     if (corrector) {
-      c.rcl += ml.cwiseProduct(dtl.cwiseProduct(dlaml));
-      c.rcu += mu.cwiseProduct(dtu.cwiseProduct(dlamu));
-      c.rcsl += msl.cwiseProduct(dsl.cwiseProduct(dlamsl));
-      c.rcsu += msu.cwiseProduct(dsu.cwiseProduct(dlamsu));
+      c.rcl += c.ml.cwiseProduct(dtl.cwiseProduct(dlaml));
+      c.rcu += c.mu.cwiseProduct(dtu.cwiseProduct(dlamu));
+      c.rcsl += c.msl.cwiseProduct(dsl.cwiseProduct(dlamsl));
+      c.rcsu += c.msu.cwiseProduct(dsu.cwiseProduct(dlamsu));
     }
     c.itl = tl.cwiseInverse();
     c.itu = tu.cwiseInverse();
     c.isl = sl.cwiseInverse();
     c.isu = su.cwiseInverse();
-    const VecC Wl = ml.cwiseProduct(laml.cwiseProduct(c.itl));
-    const VecC Wu = mu.cwiseProduct(lamu.cwiseProduct(c.itu));
-    const VecS Wsl = msl.cwiseProduct(lamsl.cwiseProduct(c.isl));
-    const VecS Wsu = msu.cwiseProduct(lamsu.cwiseProduct(c.isu));
+    const VecC Wl = c.ml.cwiseProduct(laml.cwiseProduct(c.itl));
+    const VecC Wu = c.mu.cwiseProduct(lamu.cwiseProduct(c.itu));
+    const VecS Wsl = c.msl.cwiseProduct(lamsl.cwiseProduct(c.isl));
+    const VecS Wsu = c.msu.cwiseProduct(lamsu.cwiseProduct(c.isu));
     for (int j = 0; j < ns; ++j) {
       const int i = row(j);
       // soft slack elimination: d sl = -(rsl + rhol + rhosl + Wl dc) / (Zl + Wl + Wsl)
-      c.idl(j) = Scalar(1) / (wt.Zl(j) + Wl(i) + Wsl(j) + (1 - msl(j)));
-      c.idu(j) = Scalar(1) / (wt.Zu(j) + Wu(i) + Wsu(j) + (1 - msu(j)));
+      c.idl(j) = Scalar(1) / (wt.Zl(j) + Wl(i) + Wsl(j) + (1 - c.msl(j)));
+      c.idu(j) = Scalar(1) / (wt.Zu(j) + Wu(i) + Wsu(j) + (1 - c.msu(j)));
     }
+    const SlackResiduals r = slack_residuals(wt, c.msl, c.msu);
+    c.rsl = r.rsl, c.rsu = r.rsu;
     return c;
   }
 
@@ -222,8 +261,8 @@ struct StageInequalities {
   // adds).
   void linearise(Scalar sigma_mu, bool corrector, const Weights& wt) noexcept {
     const CentringTerms c = centring_terms(sigma_mu, corrector, wt);
-    const VecC Wl = ml.cwiseProduct(laml.cwiseProduct(c.itl));
-    const VecC Wu = mu.cwiseProduct(lamu.cwiseProduct(c.itu));
+    const VecC Wl = c.ml.cwiseProduct(laml.cwiseProduct(c.itl));
+    const VecC Wu = c.mu.cwiseProduct(lamu.cwiseProduct(c.itu));
     const VecC rhol = (c.rcl + laml.cwiseProduct(rgl)).cwiseProduct(c.itl);
     const VecC rhou = (c.rcu + lamu.cwiseProduct(rgu)).cwiseProduct(c.itu);
     const VecS rhosl = c.rcsl.cwiseProduct(c.isl);
@@ -231,10 +270,10 @@ struct StageInequalities {
     VecC wl = Wl, wu = Wu, hl = rhol, hu = rhou;
     for (int j = 0; j < ns; ++j) {
       const int i = row(j);
-      hl(i) -= msl(j) * Wl(i) * (rsl(j) + rhol(i) + rhosl(j)) * c.idl(j);
-      hu(i) -= msu(j) * Wu(i) * (rsu(j) + rhou(i) + rhosu(j)) * c.idu(j);
-      wl(i) -= msl(j) * Wl(i) * Wl(i) * c.idl(j);
-      wu(i) -= msu(j) * Wu(i) * Wu(i) * c.idu(j);
+      hl(i) -= c.msl(j) * Wl(i) * (c.rsl(j) + rhol(i) + rhosl(j)) * c.idl(j);
+      hu(i) -= c.msu(j) * Wu(i) * (c.rsu(j) + rhou(i) + rhosu(j)) * c.idu(j);
+      wl(i) -= c.msl(j) * Wl(i) * Wl(i) * c.idl(j);
+      wu(i) -= c.msu(j) * Wu(i) * Wu(i) * c.idu(j);
     }
     w = wl + wu;
     gamma = lamu - laml + hl - hu;
@@ -246,14 +285,14 @@ struct StageInequalities {
     const CentringTerms c = centring_terms(sigma_mu, corrector, wt);
     for (int j = 0; j < ns; ++j) {
       const int i = row(j);
-      const Scalar Wl = ml(i) * (laml(i) * c.itl(i)), Wu = mu(i) * (lamu(i) * c.itu(i));
+      const Scalar Wl = c.ml(i) * (laml(i) * c.itl(i)), Wu = c.mu(i) * (lamu(i) * c.itu(i));
       const Scalar rhol = (c.rcl(i) + laml(i) * rgl(i)) * c.itl(i);
       const Scalar rhou = (c.rcu(i) + lamu(i) * rgu(i)) * c.itu(i);
-      dsl(j) = -msl(j) * (rsl(j) + rhol + c.rcsl(j) * c.isl(j) + Wl * dc(i)) * c.idl(j);
-      dsu(j) = -msu(j) * (rsu(j) + rhou + c.rcsu(j) * c.isu(j) - Wu * dc(i)) * c.idu(j);
+      dsl(j) = -c.msl(j) * (c.rsl(j) + rhol + c.rcsl(j) * c.isl(j) + Wl * dc(i)) * c.idl(j);
+      dsu(j) = -c.msu(j) * (c.rsu(j) + rhou + c.rcsu(j) * c.isu(j) - Wu * dc(i)) * c.idu(j);
     }
-    dtl = ml.cwiseProduct(dc + scatter(dsl) + rgl);
-    dtu = mu.cwiseProduct(-dc + scatter(dsu) + rgu);
+    dtl = c.ml.cwiseProduct(dc + scatter(dsl) + rgl);
+    dtu = c.mu.cwiseProduct(-dc + scatter(dsu) + rgu);
     dlaml = -(c.rcl + laml.cwiseProduct(dtl)).cwiseProduct(c.itl);
     dlamu = -(c.rcu + lamu.cwiseProduct(dtu)).cwiseProduct(c.itu);
     dlamsl = -(c.rcsl + lamsl.cwiseProduct(dsl)).cwiseProduct(c.isl);
@@ -273,10 +312,11 @@ struct StageInequalities {
   }
 
   Scalar complementarity_after(Scalar a) const noexcept {
-    return ml.dot((tl + a * dtl).cwiseProduct(laml + a * dlaml)) +
-           mu.dot((tu + a * dtu).cwiseProduct(lamu + a * dlamu)) +
-           msl.dot((sl + a * dsl).cwiseProduct(lamsl + a * dlamsl)) +
-           msu.dot((su + a * dsu).cwiseProduct(lamsu + a * dlamsu));
+    const VecC ml_ = ml(), mu_ = mu();
+    return ml_.dot((tl + a * dtl).cwiseProduct(laml + a * dlaml)) +
+           mu_.dot((tu + a * dtu).cwiseProduct(lamu + a * dlamu)) +
+           soft_rows(ml_).dot((sl + a * dsl).cwiseProduct(lamsl + a * dlamsl)) +
+           soft_rows(mu_).dot((su + a * dsu).cwiseProduct(lamsu + a * dlamsu));
   }
 
   // Sum of every step component: NaN or +-inf as soon as one component is (see step_finite).
@@ -296,8 +336,8 @@ struct StageInequalities {
   }
 
   // Soft slacks as reported (0 where the side is absent).
-  VecS reported_sl() const noexcept { return msl.cwiseProduct(sl); }
-  VecS reported_su() const noexcept { return msu.cwiseProduct(su); }
+  VecS reported_sl() const noexcept { return msl().cwiseProduct(sl); }
+  VecS reported_su() const noexcept { return msu().cwiseProduct(su); }
 
   Scalar slack_cost(const Weights& wt) const noexcept {
     const VecS s_l = reported_sl(), s_u = reported_su();
@@ -306,6 +346,17 @@ struct StageInequalities {
   }
 
  private:
+  static VecC present(const RowMask<nc>& on, const VecC& v) noexcept {
+    VecC out;
+    for (int i = 0; i < nc; ++i) out(i) = on(i) ? v(i) : Scalar(0);
+    return out;
+  }
+  // the soft rows' entries of a stacked-row vector
+  VecS soft_rows(const VecC& v) const noexcept {
+    VecS out;
+    for (int j = 0; j < ns; ++j) out(j) = v(row(j));
+    return out;
+  }
   VecC scatter(const VecS& v) const noexcept {
     VecC out = VecC::Zero();
     for (int j = 0; j < ns; ++j) out(row(j)) += v(j);

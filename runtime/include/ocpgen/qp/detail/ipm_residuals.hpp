@@ -12,13 +12,13 @@ void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
   Scalar stat = 0.0, eq = 0.0, ineq = 0.0, comp = 0.0, ray_residual = 0.0;
   for (int k = 0; k < N; ++k) {
     const VecJ Jz = stage_product(qp, k, u_[k], x_[k]);
-    ineq_[k].residuals(stage_rows(qp, k, x_[k], u_[k], Jz), slack_weights(qp, k));
+    ineq_[k].residuals(stage_rows(qp, k, x_[k], u_[k], Jz), stage_bounds(qp, k));
     e_[k] = x_[k + 1] - qp.b[k] - Jz.template head<nx>();
     stage_cost_gradient(qp, k);
     eq = std::max(eq, e_[k].cwiseAbs().maxCoeff());
     ineq = std::max(ineq, ineq_[k].primal_residual_max());
     comp = std::max(comp, ineq_[k].complementarity_max());
-    stat = std::max(stat, ineq_[k].slack_stationarity_max());
+    stat = std::max(stat, ineq_[k].slack_stationarity_max(slack_weights(qp, k)));
     // Lagrangian gradient, with the multiplier part lam_u - lam_l as gamma before linearisation
     const VecC dual = ineq_[k].lamu - ineq_[k].laml;
     Vec<nzp> r;
@@ -36,10 +36,10 @@ void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
     stat = std::max(stat, r.template head<nu>().cwiseAbs().maxCoeff());
     if (k > 0) stat = std::max(stat, r.template segment<nx>(xo).cwiseAbs().maxCoeff());
   }
-  ineqN_.residuals(terminal_rows(qp, x_[N]), terminal_slack_weights(qp));
+  ineqN_.residuals(terminal_rows(qp, x_[N]), terminal_bounds(qp));
   ineq = std::max(ineq, ineqN_.primal_residual_max());
   comp = std::max(comp, ineqN_.complementarity_max());
-  stat = std::max(stat, ineqN_.slack_stationarity_max());
+  stat = std::max(stat, ineqN_.slack_stationarity_max(terminal_slack_weights(qp)));
   {
     const VecCN dual = ineqN_.lamu - ineqN_.laml;
     qp.Q[N].template unpack<nxp>(Pw_.data());  // free until the factorisation
@@ -80,16 +80,16 @@ void RiccatiIpm<dm>::evaluate_residuals(const OcpQp<dm>& qp) noexcept {
 template <Dims dm>
 bool RiccatiIpm<dm>::infeasibility_certified(const OcpQp<dm>& qp) const noexcept {
   if (!(options_.infeasibility_radius > 0)) return false;
-  Scalar ray = ineqN_.ray_value() + pi_[0].dot(qp.A[0] * qp.x0);
+  Scalar ray = ineqN_.ray_value(terminal_bounds(qp)) + pi_[0].dot(qp.A[0] * qp.x0);
   Scalar residual = ray_residual_ + ineqN_.slack_ray_residual();
   Scalar size = std::max({data_size_, x_[N].cwiseAbs().maxCoeff(), ineqN_.slack_max()});
   if constexpr (dm.ng > 0) {
     const auto& in = ineq_[0];
-    const VecC dual = in.mu.cwiseProduct(in.lamu) - in.ml.cwiseProduct(in.laml);
+    const VecC dual = in.mu().cwiseProduct(in.lamu) - in.ml().cwiseProduct(in.laml);
     ray += dual.template tail<dm.ng>().dot(qp.C[0] * qp.x0);
   }
   for (int k = 0; k < N; ++k) {
-    ray += pi_[k].dot(qp.b[k]) + ineq_[k].ray_value();
+    ray += pi_[k].dot(qp.b[k]) + ineq_[k].ray_value(stage_bounds(qp, k));
     residual += ineq_[k].slack_ray_residual();
     size = std::max({size, x_[k].cwiseAbs().maxCoeff(), u_[k].cwiseAbs().maxCoeff(),
                      ineq_[k].slack_max()});

@@ -68,25 +68,19 @@ template <Dims dm>
 bool RiccatiIpm<dm>::load(const OcpQp<dm>& qp) noexcept {
   bool consistent = true;
   for (int k = 0; k < N; ++k) {
-    VecC lower, upper, present = VecC::Ones();
-    lower << qp.lbx[k], qp.lbu[k], qp.lg[k];
-    upper << qp.ubx[k], qp.ubu[k], qp.ug[k];
-    if (k == 0) present.template head<dm.nbx>().setZero();
     consistent = consistent && (k == 0 || detail::indices_in(qp.idxbx[k], nx)) &&
                  detail::indices_in(qp.idxbu[k], nu) && detail::indices_in(qp.idxs[k], dm.ng);
     if (!consistent) return false;
-    consistent = ineq_[k].load(lower, upper, present, dm.nbx + dm.nbu, qp.idxs[k]) && consistent;
+    consistent = ineq_[k].load(stage_bounds(qp, k), k == 0 ? dm.nbx : 0, dm.nbx + dm.nbu, qp.idxs[k]) &&
+                 consistent;
   }
-  VecCN lower, upper;
-  lower << qp.lbx[N], qp.lgN;
-  upper << qp.ubx[N], qp.ugN;
   if (!detail::indices_in(qp.idxbx[N], nx) || !detail::indices_in(qp.idxsN, dm.ngN)) return false;
-  consistent = ineqN_.load(lower, upper, VecCN::Ones(), dm.nbx, qp.idxsN) && consistent;
+  consistent = ineqN_.load(terminal_bounds(qp), 0, dm.nbx, qp.idxsN) && consistent;
   n_ineq_ = ineqN_.count();
   for (int k = 0; k < N; ++k) n_ineq_ += ineq_[k].count();
-  data_size_ = std::max({Scalar(1), qp.x0.cwiseAbs().maxCoeff(), ineqN_.bound_max()});
+  data_size_ = std::max({Scalar(1), qp.x0.cwiseAbs().maxCoeff(), ineqN_.bound_max(terminal_bounds(qp))});
   for (int k = 0; k < N; ++k)
-    data_size_ = std::max({data_size_, qp.b[k].cwiseAbs().maxCoeff(), ineq_[k].bound_max()});
+    data_size_ = std::max({data_size_, qp.b[k].cwiseAbs().maxCoeff(), ineq_[k].bound_max(stage_bounds(qp, k))});
   return consistent;
 }
 
@@ -95,14 +89,14 @@ scalar_of<dm> RiccatiIpm<dm>::linear_cost_scale(const OcpQp<dm>& qp) const noexc
   // slack weights of absent sides (infinite bound) are left out: no multiplier ever sees them
   Scalar s = qp.q[N].cwiseAbs().maxCoeff();
   if constexpr (dm.nsN > 0)
-    s = std::max({s, ineqN_.msl.cwiseProduct(qp.zlN).cwiseAbs().maxCoeff(),
-                  ineqN_.msu.cwiseProduct(qp.zuN).cwiseAbs().maxCoeff()});
+    s = std::max({s, ineqN_.msl().cwiseProduct(qp.zlN).cwiseAbs().maxCoeff(),
+                  ineqN_.msu().cwiseProduct(qp.zuN).cwiseAbs().maxCoeff()});
   for (int k = 0; k < N; ++k) {
     s = std::max(s, qp.r[k].cwiseAbs().maxCoeff());
     if (k > 0) s = std::max(s, qp.q[k].cwiseAbs().maxCoeff());  // q_0 multiplies the fixed x0
     if constexpr (dm.ns > 0)
-      s = std::max({s, ineq_[k].msl.cwiseProduct(qp.zl[k]).cwiseAbs().maxCoeff(),
-                    ineq_[k].msu.cwiseProduct(qp.zu[k]).cwiseAbs().maxCoeff()});
+      s = std::max({s, ineq_[k].msl().cwiseProduct(qp.zl[k]).cwiseAbs().maxCoeff(),
+                    ineq_[k].msu().cwiseProduct(qp.zu[k]).cwiseAbs().maxCoeff()});
   }
   return s;
 }
@@ -123,13 +117,13 @@ void RiccatiIpm<dm>::start(const OcpQp<dm>& qp, const OcpQpSolution<dm>& sol) no
       VecC lam_l, lam_u;
       lam_l << sol.lam_lbx[k], sol.lam_lbu[k], sol.lam_lg[k];
       lam_u << sol.lam_ubx[k], sol.lam_ubu[k], sol.lam_ug[k];
-      ineq_[k].warm_start(stage_rows(qp, k, x_[k], u_[k]), lam_l, lam_u, sol.sl[k], sol.su[k],
+      ineq_[k].warm_start(stage_rows(qp, k, x_[k], u_[k]), stage_bounds(qp, k), lam_l, lam_u, sol.sl[k], sol.su[k],
                           sol.lam_sl[k], sol.lam_su[k], f);
     }
     VecCN lam_l, lam_u;
     lam_l << sol.lam_lbx[N], sol.lam_lgN;
     lam_u << sol.lam_ubx[N], sol.lam_ugN;
-    ineqN_.warm_start(terminal_rows(qp, x_[N]), lam_l, lam_u, sol.slN, sol.suN, sol.lam_slN,
+    ineqN_.warm_start(terminal_rows(qp, x_[N]), terminal_bounds(qp), lam_l, lam_u, sol.slN, sol.suN, sol.lam_slN,
                       sol.lam_suN, f);
     return;
   }
@@ -139,9 +133,9 @@ void RiccatiIpm<dm>::start(const OcpQp<dm>& qp, const OcpQpSolution<dm>& sol) no
   for (int k = 0; k < N; ++k) {
     u_[k].setZero();
     pi_[k].setZero();
-    ineq_[k].cold_start(stage_rows(qp, k, x_[k], u_[k]), mu0);
+    ineq_[k].cold_start(stage_rows(qp, k, x_[k], u_[k]), stage_bounds(qp, k), mu0);
   }
-  ineqN_.cold_start(terminal_rows(qp, x_[N]), mu0);
+  ineqN_.cold_start(terminal_rows(qp, x_[N]), terminal_bounds(qp), mu0);
 }
 
 }  // namespace ocpgen::qp

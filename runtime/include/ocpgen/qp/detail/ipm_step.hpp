@@ -49,7 +49,7 @@ void RiccatiIpm<dm>::export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol
     sol.x[k] = x_[k];
     sol.u[k] = u_[k];
     sol.pi[k] = pi_[k];
-    const VecC laml = in.ml.cwiseProduct(in.laml), lamu = in.mu.cwiseProduct(in.lamu);
+    const VecC laml = in.ml().cwiseProduct(in.laml), lamu = in.mu().cwiseProduct(in.lamu);
     sol.lam_lbx[k] = laml.template head<dm.nbx>();
     sol.lam_ubx[k] = lamu.template head<dm.nbx>();
     sol.lam_lbu[k] = laml.template segment<dm.nbu>(dm.nbx);
@@ -58,23 +58,23 @@ void RiccatiIpm<dm>::export_solution(const OcpQp<dm>& qp, OcpQpSolution<dm>& sol
     sol.lam_ug[k] = lamu.template tail<dm.ng>();
     sol.sl[k] = in.reported_sl();
     sol.su[k] = in.reported_su();
-    sol.lam_sl[k] = in.msl.cwiseProduct(in.lamsl);
-    sol.lam_su[k] = in.msu.cwiseProduct(in.lamsu);
+    sol.lam_sl[k] = in.msl().cwiseProduct(in.lamsl);
+    sol.lam_su[k] = in.msu().cwiseProduct(in.lamsu);
     qp.Q[k].template unpack<nxp>(Pw_.data());  // the factorisation's workspace, free here
     obj += Scalar(0.5) * x_[k].dot(Pw_.template topRows<nx>() * x_[k]) + u_[k].dot(qp.S[k] * x_[k]) +
            Scalar(0.5) * u_[k].dot(qp.R[k] * u_[k]) + qp.q[k].dot(x_[k]) + qp.r[k].dot(u_[k]) +
            in.slack_cost(slack_weights(qp, k));
   }
   sol.x[N] = x_[N];
-  const VecCN laml = ineqN_.ml.cwiseProduct(ineqN_.laml), lamu = ineqN_.mu.cwiseProduct(ineqN_.lamu);
+  const VecCN laml = ineqN_.ml().cwiseProduct(ineqN_.laml), lamu = ineqN_.mu().cwiseProduct(ineqN_.lamu);
   sol.lam_lbx[N] = laml.template head<dm.nbx>();
   sol.lam_ubx[N] = lamu.template head<dm.nbx>();
   sol.lam_lgN = laml.template tail<dm.ngN>();
   sol.lam_ugN = lamu.template tail<dm.ngN>();
   sol.slN = ineqN_.reported_sl();
   sol.suN = ineqN_.reported_su();
-  sol.lam_slN = ineqN_.msl.cwiseProduct(ineqN_.lamsl);
-  sol.lam_suN = ineqN_.msu.cwiseProduct(ineqN_.lamsu);
+  sol.lam_slN = ineqN_.msl().cwiseProduct(ineqN_.lamsl);
+  sol.lam_suN = ineqN_.msu().cwiseProduct(ineqN_.lamsu);
   qp.Q[N].template unpack<nxp>(Pw_.data());
   obj += Scalar(0.5) * x_[N].dot(Pw_.template topRows<nx>() * x_[N]) + qp.q[N].dot(x_[N]) +
          ineqN_.slack_cost(terminal_slack_weights(qp));
