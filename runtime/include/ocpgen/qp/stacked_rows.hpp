@@ -43,8 +43,10 @@ class RowMask {
   Eigen::Matrix<Scalar, n, 1> factors() const noexcept {
     Eigen::Matrix<Scalar, n, 1> out;
     constexpr int whole = n / 4 * 4;
-    for (int i = 0; i < whole; i += 4)
-      out.template segment<4>(i) = Eigen::Map<const Eigen::Matrix<Scalar, 4, 1>>(nibble<Scalar>(i).data());
+    if constexpr (whole > 0) {
+      for (int i = 0; i < whole; i += 4)
+        out.template segment<4>(i) = Eigen::Map<const Eigen::Matrix<Scalar, 4, 1>>(nibble<Scalar>(i).data());
+    }
     for (int r = 0; r < n - whole; ++r) out(whole + r) = nibble<Scalar>(whole)[r];
     return out;
   }
