@@ -28,8 +28,8 @@ struct RtiOptions {
   // a floor of 1e-1 keeps the worst QP near the cold start's iterations where a change of the
   // active set makes the shifted multipliers a poor start; docs/rti.md).
   // Cold whenever the iterate holds no such solution (the first step, a guess set, a failed
-  // feedback, a reseat), and a warm QP that is not usable is solved again cold before the Hessian
-  // ladder (docs/rti.md, "Warm-started QP").
+  // feedback, a reseat); the Hessian ladder's QPs after a failed one start cold (docs/rti.md,
+  // "Warm-started QP").
   bool qp_warm_start = true;
   double qp_warm_start_floor = 1e-1;
   double hessian_regularisation = 0.0;  // added to diag(Q), diag(R) of the Gauss-Newton Hessian

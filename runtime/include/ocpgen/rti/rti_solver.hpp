@@ -160,8 +160,9 @@ Status RtiSolver<M>::feedback(const State& x0, Control& u0) noexcept {
 }
 
 // The QP, warm-started if RtiOptions::qp_warm_start says so and the iterate holds a solution,
-// again cold if that is not usable, then with the next safer Hessian while it fails
-// (nlp/regularisation.hpp). A warm solve starts from the iterate's multipliers and slacks and a
+// then cold with the next safer Hessian while it fails (nlp/regularisation.hpp): no second solve
+// with the same Hessian, whose time a bounded-time caller (qp_max_iterations) has not budgeted.
+// A warm solve starts from the iterate's multipliers and slacks and a
 // zero step; the IPM's warm-start options are restored after each solve, since the SQP solves its
 // QPs with the same solver.
 template <OcpModel M>
@@ -179,7 +180,6 @@ Status RtiSolver<M>::solve_feedback_qp(const State& x0) noexcept {
   };
   const bool warm = options_.qp_warm_start && warm_multipliers_;
   Status s = solve(warm);
-  if (warm && !Nlp::usable(s, options_.accept_capped_qp)) s = solve(false);
   while (!Nlp::usable(s, options_.accept_capped_qp) &&
          nlp::weaken_hessian(nlp_, options_.hessian_regularisation, stats_))
     s = solve(false);
