@@ -43,6 +43,13 @@ target_link_libraries(ocpgen_bench PRIVATE aircraft_solver bench_aircraft_n50_so
 target_compile_definitions(ocpgen_bench PRIVATE OCPGEN_QP_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/qp/data"
                                                 OCPGEN_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sim/scenarios")
 ocpgen_warnings(ocpgen_bench)
+# The float QP and, with the float aircraft of tests/generated, the float RTI phases (each file
+# registers its benchmarks itself).
+target_sources(ocpgen_bench PRIVATE qp_float.cpp)
+if(TARGET aircraft_float_solver)
+  target_sources(ocpgen_bench PRIVATE rti_aircraft_float.cpp)
+  target_link_libraries(ocpgen_bench PRIVATE aircraft_float_solver)
+endif()
 
 # Its tests (tests/bench): every required name is listed, and the representative points are the
 # closed loop's, with envelope rows active, and copies of them are independent solvers.

@@ -35,9 +35,9 @@ list(GET eigen_include 0 eigen_include)
 # ccache does not restore on a cache hit.
 # The float aircraft that tests/generated generates at build time (PRECISION float) is the float
 # image's solver.
-# Off by default: the float image's QEMU run is wired but was not run to the end in the change that
-# added it (docs/precision.md).
-option(OCPGEN_FIRMWARE_FLOAT "Cross-build and test the float aircraft image" OFF)
+# On by default: the float image adds 97 s of build on two cores (uncached; the cross builds have no
+# ccache) and a few seconds of tests (docs/firmware.md, "Float").
+option(OCPGEN_FIRMWARE_FLOAT "Cross-build and test the float aircraft image" ON)
 set(float_args "")
 if(OCPGEN_FIRMWARE_FLOAT AND TARGET aircraft_float_solver)
   set(float_args -DOCPGEN_AIRCRAFT_FLOAT_DIR=${PROJECT_BINARY_DIR}/tests/generated/aircraft_float_solver)

@@ -3,10 +3,6 @@
 //  - The flip's first RTI QP (flip_rti_t00.0.txt) stalls in float without refinement: its
 //    stationarity residual stays above tol_stat and the solver stops at its iteration cap. With
 //    the float defaults (one pass, residual in double) it converges, to the double solution.
-//  - In double the step of a U-turn QP solves its system to rounding already, so a pass changes
-//    the solution by rounding only: a residual of the wrong system would move it (or stop the
-//    solver). (On the flip's QP, whose factorisation is shifted, a pass does change the double
-//    iterates, 23 to 26 iterations: one reason refinement is off in double.)
 // Every configuration's outcome is printed (docs/precision.md quotes them).
 #include <gtest/gtest.h>
 
@@ -69,17 +65,6 @@ TEST(FloatRefinement, FlipQpThatStallsWithoutRefinementConvergesWithIt) {
   std::printf("largest |u_float - u_double| %.2e (narrow refinement: %s)\n", d, to_string(narrow.status));
   // measured 3.1e-3 on controls of up to 10 (surface rate commands)
   EXPECT_LE(d, 2e-2);
-}
-
-TEST(FloatRefinement, DoubleStepIsSolvedToRoundingSoARefinementPassChangesNothingMeasurable) {
-  for (const char* name : {"uturn_rti_t00.5.txt", "uturn_rti_t01.5.txt", "uturn_rti_t02.5.txt"}) {
-    const auto plain = solve<kRtiDouble>(name, 0);
-    const auto refined = solve<kRtiDouble>(name, 1);
-    ASSERT_EQ(plain.status, Status::success);
-    ASSERT_EQ(refined.status, Status::success);
-    EXPECT_EQ(plain.stats.iterations, refined.stats.iterations) << name;
-    EXPECT_LE(largest_control_difference(*plain.sol, *refined.sol), 1e-8) << name;
-  }
 }
 
 }  // namespace

@@ -50,8 +50,8 @@ struct IpmOptions {
   // problem (largest |x0|, |b|, finite bound, iterate entry; at least 1). 0 disables the test.
   double infeasibility_radius = 1e6;
   // Iterative refinement of every Newton step through its factorisation (qp/detail/
-  // ipm_refinement.hpp): passes per step (0: none), and whether a float solver forms the
-  // residual in double. The centring target sigma mu is never below centring_floor tol_comp.
+  // ipm_refinement.hpp): passes per step (0: none; a float solver only), and whether it forms
+  // the residual in double. The centring target sigma mu is never below centring_floor tol_comp.
   // Float (defaults<float>): one pass, wide, and a floor of 1e-2: below mu = 1e-4 a float slack of
   // an active row is beneath the rounding of its row value, the steps of lam lose their digits and
   // the Riccati factorisation breaks down (docs/precision.md has the measurements).

@@ -215,21 +215,24 @@ void RiccatiIpm<dm>::refinement_forward(const OcpQp<dm>& qp) noexcept {
                             corrector_, terminal_slack_weights(qp));
 }
 
-// IpmOptions::refinement_steps passes over the step of the latest solve_newton, the residual
-// in Wide when options_.refinement_wide (a float solver; a double one has no wider type here).
+// IpmOptions::refinement_steps passes over the step of the latest solve_newton, the residual in
+// double when options_.refinement_wide. A float solver only: in double the step solves its system
+// to rounding already (a pass leaves the U-turn QPs' iterations unchanged and moves those of the
+// flip's shifted factorisation), and the pass's frames would put the double firmware image's
+// default path over its 8 KB stack (docs/precision.md).
 template <Dims dm>
 void RiccatiIpm<dm>::refine_newton(const OcpQp<dm>& qp) noexcept {
-  for (int pass = 0; pass < options_.refinement_steps; ++pass) {
-    if constexpr (!std::is_same_v<Scalar, double>) {
+  if constexpr (!std::is_same_v<Scalar, double>) {
+    for (int pass = 0; pass < options_.refinement_steps; ++pass) {
       if (options_.refinement_wide) {
         refinement_backward<double>(qp);
       } else {
         refinement_backward<Scalar>(qp);
       }
-    } else {
-      refinement_backward<Scalar>(qp);
+      refinement_forward(qp);
     }
-    refinement_forward(qp);
+  } else {
+    static_cast<void>(qp);
   }
 }
 
