@@ -26,7 +26,7 @@ enum {
 /* Bytes and alignment of a solver's memory. The size is an upper bound from the model's sizes
  * (aircraft_c_api.cpp checks it against the compiled solver at compile time);
  * aircraft_solver_size() is the exact figure. */
-#define AIRCRAFT_SOLVER_SIZE 1359872u
+#define AIRCRAFT_SOLVER_SIZE 716800u
 #define AIRCRAFT_SOLVER_ALIGN 64u
 
 /* ocpgen::Status */

@@ -52,15 +52,21 @@ TemplateData status_list() {
 }  // namespace
 
 long long solver_size_bound(const ocp::Problem& problem) {
-  // Fitted to the runtime's layout (the QP data and the interior-point workspace grow with the
-  // square of a stage's width m, the vectors with m; measured on the aircraft and the cart-pole:
-  // 1.72 m^2 + 19.6 m doubles per node), with about 20 % to spare, plus the integrator and the
-  // parameters; rounded up to 4 KB.
+  // Fitted to the runtime's layout with the widest padding (AVX-512, 64-byte rows): per node,
+  // 0.8 m^2 + 7.5 m + np numbers for a stage of width m (QP data and interior-point workspace),
+  // measured on the aircraft (m = 57: 516,608 B) and the cart-pole (m = 19: 147,712 B); plus the
+  // collocation matrix and its LU (the integrator's largest part, held once), 25 % to spare and
+  // 16 KB for the fixed parts; rounded up to 4 KB. The generated C++ asserts the bound at compile
+  // time, so a model the fit misses fails to build rather than overrun its memory.
+  const long long scalar = problem.precision == ocp::Precision::float_ ? 4 : 8;
   const long long nodes = problem.discretization.N + 1;
   const auto& soft = problem.stage_constraints.soft;
   const long long m = static_cast<long long>(problem.x.size() + problem.u.size() + problem.stage_constraints.h.size()) +
                       2 * static_cast<long long>(std::count(soft.begin(), soft.end(), true));
-  const long long bytes = 8 * nodes * (2 * m * m + 24 * m + static_cast<long long>(problem.p.size())) + 16384;
+  const long long np = static_cast<long long>(problem.p.size());
+  const long long collocation = static_cast<long long>(problem.x.size()) * problem.discretization.stages;
+  const long long numbers = nodes * (8 * m * m / 10 + 15 * m / 2 + np) + 2 * collocation * collocation;
+  const long long bytes = scalar * numbers * 5 / 4 + 16384;
   return (bytes + 4095) / 4096 * 4096;
 }
 

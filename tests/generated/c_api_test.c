@@ -31,6 +31,8 @@ static void fly_aircraft(void) {
   CHECK(solver != NULL);
   CHECK(aircraft_solver_init(aircraft_memory + 1) == NULL); /* misaligned */
   CHECK(aircraft_solver_size() <= AIRCRAFT_SOLVER_SIZE);
+  /* the bound reserves at most 1.6 times the solver: tight enough to plan a part's memory with */
+  CHECK(AIRCRAFT_SOLVER_SIZE <= aircraft_solver_size() / 5 * 8);
   if (solver == NULL) return;
   aircraft_trim_state(x, 0.0);
   aircraft_solver_initialize(solver, x, u_trim);
@@ -63,6 +65,7 @@ static void swing_cartpole(void) {
   double u[CARTPOLE_NU];
   cartpole_solver* solver = cartpole_solver_init(cartpole_memory);
   CHECK(solver != NULL);
+  CHECK(cartpole_solver_size() <= CARTPOLE_SOLVER_SIZE && CARTPOLE_SOLVER_SIZE <= cartpole_solver_size() / 5 * 8);
   if (solver == NULL) return;
   cartpole_solver_initialize(solver, hanging, no_force);
   cartpole_solver_set_F_max_all(solver, 20.0);
