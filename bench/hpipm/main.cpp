@@ -22,21 +22,14 @@ namespace {
 constexpr double tolerance = 1e-8;  // ocpgen's default tolerances
 
 template <int N>
-std::unique_ptr<qp::OcpQp<qp::test::aircraft_dims(N)>> aircraft_qp() {
-  auto p = std::make_unique<qp::OcpQp<qp::test::aircraft_dims(N)>>();
-  qp::test::fill_aircraft_qp(qp::test::read_ocpqp_text(qp::test::aircraft_qp_path()), *p);
-  return p;
-}
-
-template <int N>
 void ocpgen_qp(benchmark::State& state) {
-  qp::bench::solve_repeatedly(state, *aircraft_qp<N>());
+  qp::bench::solve_repeatedly(state, *qp::test::read_aircraft_qp<qp::test::aircraft_dims(N)>());
 }
 
 template <int N>
 void hpipm_qp(benchmark::State& state, int condensed_stages, Mode mode) {
   constexpr qp::Dims dm = qp::test::aircraft_dims(N);
-  const auto p = aircraft_qp<N>();
+  const auto p = qp::test::read_aircraft_qp<dm>();
   auto ocpgen_solution = std::make_unique<qp::OcpQpSolution<dm>>();
   qp::RiccatiIpm<dm>().solve(*p, *ocpgen_solution);
   Solver solver(problem(*p), condensed_stages, mode, tolerance);

@@ -14,9 +14,7 @@ namespace {
 template <int N>
 void aircraft_qp(benchmark::State& state) {
   constexpr qp::Dims dm = qp::test::aircraft_dims(N);
-  auto qp = std::make_unique<qp::OcpQp<dm>>();
-  qp::test::fill_aircraft_qp(qp::test::read_ocpqp_text(qp::test::aircraft_qp_path()), *qp);
-  qp::bench::solve_repeatedly(state, *qp);
+  qp::bench::solve_repeatedly(state, *qp::test::read_aircraft_qp<dm>());
 }
 
 }  // namespace

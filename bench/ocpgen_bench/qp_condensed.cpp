@@ -14,17 +14,10 @@
 namespace ocpgen::bench {
 namespace {
 
-template <qp::Dims dm>
-std::unique_ptr<qp::OcpQp<dm>> aircraft_qp() {
-  auto qp = std::make_unique<qp::OcpQp<dm>>();
-  qp::test::fill_aircraft_qp(qp::test::read_ocpqp_text(qp::test::aircraft_qp_path()), *qp);
-  return qp;
-}
-
 template <int N, int M>
 void condensed_qp(benchmark::State& state) {
   constexpr qp::Dims dm = qp::test::aircraft_dims(N);
-  const auto qp = aircraft_qp<dm>();
+  const auto qp = qp::test::read_aircraft_qp<dm>();
   auto sol = std::make_unique<qp::OcpQpSolution<dm>>();
   auto solver = std::make_unique<qp::PartialCondensingIpm<dm, M>>();
   Status status = Status::success;
@@ -41,7 +34,7 @@ void condensed_qp(benchmark::State& state) {
 template <int M>
 void condense_only(benchmark::State& state) {
   constexpr qp::Dims dm = qp::test::aircraft_dims(20);
-  const auto qp = aircraft_qp<dm>();
+  const auto qp = qp::test::read_aircraft_qp<dm>();
   auto condensing = std::make_unique<qp::PartialCondensing<dm, M>>();
   auto cqp = std::make_unique<qp::OcpQp<qp::condensed_dims<dm, M>()>>();
   for (auto _ : state) {

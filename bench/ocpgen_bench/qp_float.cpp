@@ -19,8 +19,7 @@ void aircraft_qp_float(benchmark::State& state) {
     d.precision = qp::Precision::float_;
     return d;
   }();
-  auto qp = std::make_unique<qp::OcpQp<dm>>();
-  qp::test::fill_aircraft_qp(qp::test::read_ocpqp_text(qp::test::aircraft_qp_path()), *qp);
+  const auto qp = qp::test::read_aircraft_qp<dm>();
   qp::IpmOptions options = qp::IpmOptions::defaults<float>();
   options.refinement_steps = refinement_steps;
   qp::bench::solve_repeatedly(state, *qp, options);

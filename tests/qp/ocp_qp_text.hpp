@@ -4,6 +4,7 @@
 // after the k-th `STAGE` header in `stages[k]`.
 #include <fstream>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -94,6 +95,14 @@ template <Dims dm>
 void fill_aircraft_qp(const OcpQpText& text, OcpQp<dm>& qp) {
   const int n_file = static_cast<int>(text.stages.size()) - 1;
   fill_ocp_qp(text, qp, [n_file](int k) { return k % n_file; });
+}
+
+// The aircraft QP read from tests/qp/data into a heap object (an OcpQp is too large for a stack).
+template <Dims dm>
+std::unique_ptr<OcpQp<dm>> read_aircraft_qp() {
+  auto qp = std::make_unique<OcpQp<dm>>();
+  fill_aircraft_qp(read_ocpqp_text(aircraft_qp_path()), *qp);
+  return qp;
 }
 
 }  // namespace ocpgen::qp::test
